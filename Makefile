@@ -1,0 +1,100 @@
+# cuspidal: the two commands a newcomer needs are `make book` and `make test`.
+SHELL := /bin/bash
+.SHELLFLAGS := -euo pipefail -c
+.DEFAULT_GOAL := help
+
+# An inherited non-interactive backend (e.g. MPLBACKEND=Agg) silently drops
+# every inline figure of the notebooks: never pass it on.
+unexport MPLBACKEND
+export PYTHONHASHSEED := 0
+export PYDEVD_DISABLE_FILE_VALIDATION := 1
+# The venv's own kernelspec ("python3") wins over any user-level one.
+export JUPYTER_PATH := $(CURDIR)/.venv/share/jupyter
+
+PYTHON3 ?= python3
+VENV    := .venv
+PY      := $(VENV)/bin/python
+UV      := $(VENV)/bin/uv
+UV_VERSION := 0.13.15
+STAMP   := $(VENV)/.cuspidal-installed
+MATHJAX := book/_static_vendor/_static/mathjax/tex-chtml.js
+NOTEBOOKS := $(sort $(wildcard book/*.ipynb))
+SANITIZE := book/sanitize.cfg
+BUILD   := _build
+INDEX   := $(BUILD)/html/index.html
+
+.PHONY: help venv vendor book test unit nbval notebooks lock browser clean
+
+help:
+	@echo "make book       build the HTML book (every notebook executed) -> $(INDEX)"
+	@echo "make test       unit tests (tests/) and nbval over book/*.ipynb"
+	@echo "make notebooks  re-execute book/*.ipynb in place (commit the outputs)"
+	@echo "make browser    headless-chromium check of the built book (after make book)"
+	@echo "make lock       recompile requirements.txt from pyproject.toml"
+	@echo "make clean      remove build products (keeps .venv)"
+
+# --- environment -----------------------------------------------------------
+$(PY):
+	$(PYTHON3) -m venv $(VENV)
+
+$(UV): | $(PY)
+	$(PY) -m pip install --quiet --disable-pip-version-check "uv==$(UV_VERSION)"
+
+$(STAMP): requirements.txt pyproject.toml | $(UV)
+	$(UV) pip install --python $(PY) --compile-bytecode --quiet -r requirements.txt
+	$(UV) pip install --python $(PY) --compile-bytecode --quiet --no-deps -e .
+	touch $@
+
+venv: $(STAMP)
+
+lock: | $(UV)
+	$(UV) pip compile pyproject.toml --extra book --extra test --python-version 3.11 \
+	    --custom-compile-command "make lock" -o requirements.txt --quiet
+
+# --- MathJax served from the site itself -------------------------------------
+node_modules/mathjax/es5/tex-chtml.js: package.json package-lock.json
+	npm ci --ignore-scripts --no-audit --no-fund --loglevel=error
+	touch $@
+
+$(MATHJAX): node_modules/mathjax/es5/tex-chtml.js
+	rm -rf book/_static_vendor/_static/mathjax
+	mkdir -p book/_static_vendor/_static
+	cp -R node_modules/mathjax/es5 book/_static_vendor/_static/mathjax
+	touch $@
+
+vendor: $(MATHJAX)
+
+# --- the book ----------------------------------------------------------------
+book: $(STAMP) $(MATHJAX)
+	$(VENV)/bin/jupyter-book build . -W --keep-going --builder html
+	@echo
+	@echo "Book built. Open: file://$(CURDIR)/$(INDEX)"
+
+# --- tests -------------------------------------------------------------------
+# pytest exits 5 when it collects nothing: that is reported as a failure.
+test: unit nbval
+
+unit: $(STAMP)
+	$(VENV)/bin/pytest
+
+nbval: $(STAMP)
+	$(VENV)/bin/pytest --nbval --nbval-current-env --sanitize-with $(SANITIZE) \
+	    -p no:randomly -o addopts="" book/
+
+browser: $(STAMP)
+	$(VENV)/bin/pytest -m browser -o addopts="" tests/test_browser.py
+
+# --- notebooks executed in place -------------------------------------------
+notebooks: $(STAMP)
+	@for nb in $(NOTEBOOKS); do \
+	    echo "executing $$nb"; \
+	    (cd book && ../$(VENV)/bin/jupyter nbconvert --to notebook --execute --inplace \
+	        --ExecutePreprocessor.kernel_name=python3 \
+	        --ExecutePreprocessor.timeout=600 \
+	        --ExecutePreprocessor.record_timing=False \
+	        --log-level=WARN "$$(basename $$nb)"); \
+	done
+
+clean:
+	rm -rf $(BUILD) book/figures book/_static_vendor .pytest_cache .hypothesis
+	find . -path ./.venv -prune -o -name __pycache__ -type d -print | xargs rm -rf

@@ -1,0 +1,76 @@
+# Jupyter Book 1.x configuration (Sphinx based). Built from the repository root:
+#   jupyter-book build . -W --keep-going      (see the Makefile: `make book`)
+title: "cuspidal: Classification of one family of 3R positioning manipulators, re-derived"
+author: The cuspidal contributors
+copyright: "2026"
+only_build_toc_files: true
+exclude_patterns:
+  - .venv
+  - .venv/**
+  - node_modules
+  - node_modules/**
+  - _build
+  - _build/**
+  - "**/.ipynb_checkpoints"
+  - ".*"
+  - ".*/**"
+  - "**/.*"
+  - LICENSE
+  - CITATION.cff
+  - book/_static_vendor/**
+  - book/figures/**
+  - data/**
+  - tests/**
+  - src/**
+  - README.md
+
+execute:
+  execute_notebooks: force
+  timeout: 600
+  raise_on_error: true
+  stderr_output: show
+  allow_errors: false
+
+bibtex_bibfiles:
+  - book/references.bib
+
+parse:
+  myst_enable_extensions:
+    - amsmath
+    - dollarmath
+    - colon_fence
+    - deflist
+
+html:
+  use_repository_button: false
+  use_issues_button: false
+  use_edit_page_button: false
+  use_multitoc_numbering: true
+  home_page_in_navbar: true
+
+launch_buttons:
+  notebook_interface: classic
+  binderhub_url: ""
+  jupyterhub_url: ""
+  colab_url: ""
+  thebe: false
+
+latex:
+  latex_documents:
+    targetname: cuspidal.tex
+
+sphinx:
+  config:
+    # MathJax 3 from the built site itself (vendored from npm by `make vendor`):
+    # book/_static_vendor/_static/mathjax is copied to _build/html/_static/mathjax
+    html_extra_path:
+      - book/_static_vendor
+    mathjax_path: mathjax/tex-chtml.js
+    # no require.js / widget bundles from a CDN
+    nb_ipywidgets_js: {}
+    html_theme_options:
+      use_download_button: true
+      use_fullscreen_button: true
+      navigation_with_keys: false
+    nb_merge_streams: true
+    nb_execution_show_tb: true

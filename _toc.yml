@@ -1,0 +1,7 @@
+# Table of contents (jb-book format), in reading order.
+# To add a chapter, append one line under `chapters:`, e.g.
+#   - file: book/03_problem_formulation
+# (path from the repository root, no .ipynb extension). While there is no
+# chapter yet the `chapters:` key must be absent: JB rejects an empty list.
+format: jb-book
+root: book/01_introduction

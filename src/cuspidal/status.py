@@ -1,0 +1,207 @@
+"""Reproduction status of the paper's artefacts, computed from the repository.
+
+The introduction shows one row per artefact of the paper (figure, table or
+equation) with the chapter that reproduces it and a status that is *computed*
+from what is on disk, never typed:
+
+* a chapter notebook (``book/<chapter>.ipynb``) that does not exist yet means
+  "not yet reproduced";
+* for a figure, the chapter must hold an executed cell whose ``mystnb.figure``
+  name starts with the artefact's prefix (``fig-1``, ``fig-5a`` ...);
+* for a table, the chapter's data files must exist in ``data/``; for Tables
+  1-3 the computed classification (``data/classification.csv``) is compared
+  cell by cell with the transcription of the paper (``data/paper_tables.csv``)
+  and the agreement is counted.
+
+Both CSV files share the key columns ``i, j, k`` and the compared columns
+``COMPARED_COLUMNS`` (whichever of them both files have).
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from . import paths
+
+__all__ = [
+    "Artefact",
+    "ARTEFACTS",
+    "COMPARED_COLUMNS",
+    "read_rows",
+    "compare_tables",
+    "artefact_status",
+    "reproduction_status",
+    "status_markdown",
+]
+
+#: Columns of classification.csv / paper_tables.csv compared for Tables 1-3.
+COMPARED_COLUMNS = ("n_cusps", "n_ik_max", "generic", "n_aspects", "homotopy")
+KEY_COLUMNS = ("i", "j", "k")
+
+
+@dataclass(frozen=True)
+class Artefact:
+    """One artefact of the paper and where the book reproduces it."""
+
+    label: str  # e.g. "Table 1"
+    chapter: str  # notebook stem in book/, e.g. "04_analysis"
+    chapter_title: str
+    data_files: tuple[str, ...] = ()  # files in data/ that must exist
+    figure_prefixes: tuple[str, ...] = ()  # mystnb figure names that must exist
+    n_cusps: int | None = None  # Tables 1-3: paper rows with this many cusps
+    expected_rows: int | None = None  # rows the paper has (informative)
+    description: str = field(default="", compare=False)
+
+
+ARTEFACTS: tuple[Artefact, ...] = (
+    Artefact("Figure 1", "02_preliminaries", "Preliminaries",
+             figure_prefixes=("fig-1",),
+             description="cusp points in a workspace section"),
+    Artefact("Figure 2", "02_preliminaries", "Preliminaries",
+             figure_prefixes=("fig-2",),
+             description="loops of homotopy classes on the torus"),
+    Artefact("Equations (2)-(4)", "03_problem_formulation", "Problem formulation",
+             description="direct kinematics, IK equation, quartic in tan(theta3/2)"),
+    Artefact("Figure 4", "03_problem_formulation", "Problem formulation",
+             data_files=("cells.csv",), figure_prefixes=("fig-4",), expected_rows=105,
+             description="CAD projection of parameter space (105 cells)"),
+    Artefact("Table 1", "04_analysis", "Analysis",
+             data_files=("classification.csv", "paper_tables.csv"), n_cusps=0,
+             description="cells with 0 cusp points"),
+    Artefact("Table 2", "04_analysis", "Analysis",
+             data_files=("classification.csv", "paper_tables.csv"), n_cusps=2,
+             description="cells with 2 cusp points"),
+    Artefact("Table 3", "04_analysis", "Analysis",
+             data_files=("classification.csv", "paper_tables.csv"), n_cusps=4,
+             description="cells with 4 cusp points"),
+    Artefact("Table 4", "05_examples", "Examples",
+             data_files=("table4.csv",), expected_rows=8,
+             description="eight example manipulators"),
+    Artefact("Figure 5", "05_examples", "Examples",
+             figure_prefixes=tuple(f"fig-5{c}" for c in "abcdefgh"),
+             description="joint space and workspace of the eight examples"),
+)
+
+NOT_YET = "not yet reproduced"
+PARTIAL = "in progress"
+DONE = "reproduced"
+
+
+def read_rows(path: Path) -> list[dict[str, str]]:
+    """Rows of a CSV file as dicts of stripped strings."""
+    with open(path, newline="", encoding="utf-8") as fh:
+        return [{k.strip(): (v or "").strip() for k, v in row.items() if k is not None}
+                for row in csv.DictReader(fh)]
+
+
+def _norm(value: str) -> str:
+    v = value.strip().lower()
+    if v in ("true", "yes"):
+        return "true"
+    if v in ("false", "no"):
+        return "false"
+    try:
+        f = float(v)
+    except ValueError:
+        return v.replace(" ", "")
+    return str(int(f)) if f.is_integer() else repr(f)
+
+
+def _key(row: dict[str, str]) -> tuple[str, ...]:
+    return tuple(_norm(row[c]) for c in KEY_COLUMNS)
+
+
+def compare_tables(computed: list[dict[str, str]], paper: list[dict[str, str]],
+                   n_cusps: int | None = None) -> dict[str, int]:
+    """Count the paper's cells (optionally those printed with ``n_cusps``)
+    whose compared columns agree with the computed classification.
+
+    Returns ``{"cells": n, "agree": a, "differ": d, "missing": m}`` where
+    ``missing`` counts paper cells absent from ``computed``.
+    """
+    by_key = {_key(r): r for r in computed}
+    cells = agree = missing = 0
+    for prow in paper:
+        if n_cusps is not None and _norm(prow.get("n_cusps", "")) != str(n_cusps):
+            continue
+        cells += 1
+        crow = by_key.get(_key(prow))
+        if crow is None:
+            missing += 1
+            continue
+        cols = [c for c in COMPARED_COLUMNS if c in prow and c in crow]
+        if all(_norm(prow[c]) == _norm(crow[c]) for c in cols):
+            agree += 1
+    return {"cells": cells, "agree": agree, "differ": cells - agree - missing,
+            "missing": missing}
+
+
+def _figure_names(notebook: Path) -> set[str]:
+    """Names of executed figure cells (``metadata.mystnb.figure.name``)."""
+    nb = json.loads(notebook.read_text(encoding="utf-8"))
+    names = set()
+    for cell in nb.get("cells", []):
+        if cell.get("cell_type") != "code":
+            continue
+        fig = (cell.get("metadata", {}).get("mystnb", {}) or {}).get("figure", {}) or {}
+        name = fig.get("name")
+        has_image = any("image/png" in out.get("data", {}) or "image/svg+xml" in out.get("data", {})
+                        for out in cell.get("outputs", []))
+        if name and has_image:
+            names.add(str(name))
+    return names
+
+
+def artefact_status(art: Artefact, root: Path | None = None) -> dict[str, str]:
+    """Status row of one artefact: ``artefact, chapter, status, detail``."""
+    root = Path(root) if root is not None else paths.root()
+    data = root / "data"
+    nb = root / "book" / f"{art.chapter}.ipynb"
+    row = {"artefact": art.label, "what": art.description,
+           "chapter": f"{art.chapter_title} ({art.chapter}.ipynb)"}
+    if not nb.is_file():
+        return {**row, "status": NOT_YET, "detail": "chapter not written yet"}
+    missing_files = [f for f in art.data_files if not (data / f).is_file()]
+    details: list[str] = []
+    complete = True
+    if art.figure_prefixes:
+        names = _figure_names(nb)
+        found = [p for p in art.figure_prefixes if any(n.startswith(p) for n in names)]
+        details.append(f"{len(found)}/{len(art.figure_prefixes)} figure(s)")
+        complete &= len(found) == len(art.figure_prefixes)
+    if missing_files:
+        details.append("missing data/" + ", data/".join(missing_files))
+        complete = False
+    elif art.n_cusps is not None:
+        counts = compare_tables(read_rows(data / art.data_files[0]),
+                                read_rows(data / art.data_files[1]), art.n_cusps)
+        details.append(f"{counts['agree']}/{counts['cells']} cells agree with the paper"
+                       + (f", {counts['missing']} not computed" if counts["missing"] else ""))
+        complete &= counts["cells"] > 0 and counts["missing"] == 0
+    elif art.data_files:
+        n = len(read_rows(data / art.data_files[0]))
+        details.append(f"{n} rows in data/{art.data_files[0]}"
+                       + (f" (paper: {art.expected_rows})" if art.expected_rows else ""))
+    if not details:
+        details.append("chapter present")
+    status = DONE if complete else PARTIAL
+    return {**row, "status": status, "detail": "; ".join(details)}
+
+
+def reproduction_status(root: Path | None = None) -> list[dict[str, str]]:
+    """One status row per artefact of :data:`ARTEFACTS`, in paper order."""
+    return [artefact_status(a, root) for a in ARTEFACTS]
+
+
+def status_markdown(rows: list[dict[str, str]] | None = None) -> str:
+    """The status rows as a Markdown table."""
+    rows = reproduction_status() if rows is None else rows
+    lines = ["| Paper artefact | What | Chapter | Status | Detail |",
+             "| --- | --- | --- | --- | --- |"]
+    for r in rows:
+        lines.append(f"| {r['artefact']} | {r['what']} | {r['chapter']} | "
+                     f"{r['status']} | {r['detail']} |")
+    return "\n".join(lines)

@@ -1,0 +1,81 @@
+import csv
+import json
+
+import pytest
+
+from cuspidal import status
+
+
+def _write_csv(path, rows):
+    with open(path, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+
+
+def _notebook(path, figure_names):
+    cells = [{"cell_type": "code", "metadata": {"mystnb": {"figure": {"name": n}}},
+              "outputs": [{"output_type": "display_data", "data": {"image/png": "AA=="}}],
+              "source": "", "execution_count": 1} for n in figure_names]
+    path.write_text(json.dumps({"cells": cells, "metadata": {}, "nbformat": 4,
+                                "nbformat_minor": 5}))
+
+
+@pytest.fixture
+def tree(tmp_path):
+    (tmp_path / "data").mkdir()
+    (tmp_path / "book").mkdir()
+    return tmp_path
+
+
+def test_empty_tree_nothing_reproduced(tree):
+    rows = status.reproduction_status(tree)
+    assert [r["artefact"] for r in rows] == [a.label for a in status.ARTEFACTS]
+    assert all(r["status"] == status.NOT_YET for r in rows)
+    md = status.status_markdown(rows)
+    assert md.count("\n") == len(rows) + 1
+
+
+def test_figure_needs_named_executed_cell(tree):
+    _notebook(tree / "book" / "02_preliminaries.ipynb", ["fig-1-cusps"])
+    by = {r["artefact"]: r for r in status.reproduction_status(tree)}
+    assert by["Figure 1"]["status"] == status.DONE
+    assert by["Figure 2"]["status"] == status.PARTIAL
+    assert by["Figure 2"]["detail"] == "0/1 figure(s)"
+
+
+def test_tables_agreement_counted(tree):
+    (tree / "book" / "04_analysis.ipynb").write_text('{"cells": []}')
+    paper = [
+        {"i": 1, "j": 1, "k": 1, "n_cusps": 0, "generic": "true", "n_aspects": 2, "homotopy": ""},
+        {"i": 1, "j": 1, "k": 6, "n_cusps": 0, "generic": "true", "n_aspects": 4, "homotopy": ""},
+        {"i": 1, "j": 1, "k": 5, "n_cusps": 2, "generic": "false", "n_aspects": 4, "homotopy": ""},
+    ]
+    computed = [
+        {"i": 1, "j": 1, "k": 1, "n_cusps": 0, "generic": "True", "n_aspects": "2.0", "homotopy": ""},
+        {"i": 1, "j": 1, "k": 6, "n_cusps": 0, "generic": "True", "n_aspects": 2, "homotopy": ""},
+    ]
+    _write_csv(tree / "data" / "paper_tables.csv", paper)
+    _write_csv(tree / "data" / "classification.csv", computed)
+    by = {r["artefact"]: r for r in status.reproduction_status(tree)}
+    assert by["Table 1"]["detail"] == "1/2 cells agree with the paper"
+    assert by["Table 1"]["status"] == status.DONE
+    assert by["Table 2"]["detail"] == "0/1 cells agree with the paper, 1 not computed"
+    assert by["Table 2"]["status"] == status.PARTIAL
+    assert by["Table 3"]["detail"] == "0/0 cells agree with the paper"
+
+
+def test_missing_data_file_reported(tree):
+    (tree / "book" / "05_examples.ipynb").write_text('{"cells": []}')
+    by = {r["artefact"]: r for r in status.reproduction_status(tree)}
+    assert by["Table 4"]["status"] == status.PARTIAL
+    assert "missing data/table4.csv" in by["Table 4"]["detail"]
+    _write_csv(tree / "data" / "table4.csv", [{"fig": "a"}, {"fig": "b"}])
+    by = {r["artefact"]: r for r in status.reproduction_status(tree)}
+    assert by["Table 4"]["detail"] == "2 rows in data/table4.csv (paper: 8)"
+
+
+def test_repository_status_runs(repo_root):
+    rows = status.reproduction_status()
+    assert len(rows) == len(status.ARTEFACTS)
+    assert {r["status"] for r in rows} <= {status.NOT_YET, status.PARTIAL, status.DONE}
