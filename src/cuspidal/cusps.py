@@ -1,0 +1,256 @@
+"""Cusp points and nodes of the critical-value curves.
+
+A cusp is a point of the workspace with a triple root of the IK quartic (4)
+(paper, Section 3).  ``P(t)`` is linear in ``Z = z^2``, and the ``R^2`` term of
+``m0`` carries the same power of ``t`` as ``Z``; so
+``E1 = (1 + t^2) P' - 4 t P`` and ``E2 = (1 + t^2)^2 P'' - (4 + 12 t^2) P`` are
+free of ``Z`` and linear in ``R``.  Their resultant in ``R`` is
+``16 d4^2 (1 + t^2) S(t)`` with the sextic (see :func:`cusp_sextic`)::
+
+    S(t) = r2 (d4 (r2^2 + 1) - d3) t^6 + 6 d3 d4 r2^2 t^5
+         + (12 d3^2 d4 r2 - 3 d3 r2 - 3 d4 r2^3 - 3 d4 r2) t^4
+         + (8 d3^3 d4 - 12 d3 d4 r2^2 - 8 d3 d4) t^3
+         + (-12 d3^2 d4 r2 - 3 d3 r2 + 3 d4 r2^3 + 3 d4 r2) t^2
+         + 6 d3 d4 r2^2 t - r2 (d3 + d4 r2^2 + d4)
+
+whose coefficients depend on ``(d3, d4, r2)`` only.  A real root ``t`` is a
+cusp when it lies on the singular curve with ``|cos theta2| < 1`` (so
+``z^2 > 0``) and ``rho^2 > 0``; it gives two cusps ``(rho, +-z)`` of the
+section.  Along the critical curve parametrised by ``t``, ``dR/dt`` is
+proportional to ``S(t)``.
+
+A node is a point with two distinct real double roots:
+``P = a (t^2 + p t + q)^2``.  The coefficients of ``P`` are linear in ``R``
+and ``u = m0``; eliminating ``p, q`` gives ``e b^2 = a d^2`` and
+``4 a b c = b^3 + 8 a^2 d``, whose resultant in ``u`` vanishes, apart from
+spurious factors, on the two spheres
+``R = d4^2 +- sqrt(((d3 - 1)^2 + r2^2) ((d3 + 1)^2 + r2^2))``.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .kinematics import Manipulator, fk, quartic_coefficients, quartic_m
+
+__all__ = [
+    "cusp_sextic",
+    "count_cusps",
+    "CuspPoints",
+    "cusp_points",
+    "node_points",
+    "batch_roots",
+]
+
+
+def cusp_sextic(d3, d4, r2) -> np.ndarray:
+    """Coefficients of ``S(t)``, highest power first, shape ``(..., 7)``."""
+    d3, d4, r2 = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (d3, d4, r2)))
+    r22 = r2 * r2
+    return np.stack(
+        [
+            r2 * (d4 * (r22 + 1.0) - d3),
+            6.0 * d3 * d4 * r22,
+            12.0 * d3 * d3 * d4 * r2 - 3.0 * d3 * r2 - 3.0 * d4 * r2 * r22 - 3.0 * d4 * r2,
+            8.0 * d3**3 * d4 - 12.0 * d3 * d4 * r22 - 8.0 * d3 * d4,
+            -12.0 * d3 * d3 * d4 * r2 - 3.0 * d3 * r2 + 3.0 * d4 * r2 * r22 + 3.0 * d4 * r2,
+            6.0 * d3 * d4 * r22,
+            -r2 * (d3 + d4 * r22 + d4),
+        ],
+        axis=-1,
+    )
+
+
+def batch_roots(coeffs: np.ndarray) -> np.ndarray:
+    """Roots of many polynomials at once (companion-matrix eigenvalues).
+
+    ``coeffs`` has shape ``(..., n + 1)``, highest power first, with a
+    non-zero leading coefficient.  Returns complex roots, shape ``(..., n)``.
+    """
+    c = np.asarray(coeffs, dtype=float)
+    n = c.shape[-1] - 1
+    lead = c[..., :1]
+    comp = np.zeros(c.shape[:-1] + (n, n))
+    comp[..., 0, :] = -c[..., 1:] / lead
+    idx = np.arange(n - 1)
+    comp[..., idx + 1, idx] = 1.0
+    return np.linalg.eigvals(comp)
+
+
+def _cusp_candidates(d3, d4, r2, imag_tol: float = 1e-7):
+    """Real roots of ``S`` and their admissibility data, vectorized."""
+    d3, d4, r2 = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (d3, d4, r2)))
+    roots = batch_roots(cusp_sextic(d3, d4, r2))
+    real = np.abs(roots.imag) <= imag_tol * (1.0 + np.abs(roots))
+    t = roots.real
+    th3 = 2.0 * np.arctan(t)
+    s3, c3 = np.sin(th3), np.cos(th3)
+    D = d3[..., None] * s3 - r2[..., None] * c3
+    with np.errstate(divide="ignore", invalid="ignore"):
+        c2 = -s3 / D
+    A = d3[..., None] + d4[..., None] * c3
+    B = r2[..., None] + d4[..., None] * s3
+    Z = A * A * (1.0 - c2 * c2)
+    rho2 = (1.0 + A * c2) ** 2 + B * B
+    ok = real & np.isfinite(c2) & (np.abs(c2) < 1.0) & (Z > 0.0) & (rho2 > 0.0)
+    return t, th3, c2, A, B, ok
+
+
+def count_cusps(d3, d4, r2) -> np.ndarray:
+    """Number of cusp points in the section ``(rho >= 0, z)``, vectorized.
+
+    Parameters
+    ----------
+    d3, d4, r2 : array_like
+        Broadcastable arrays of manipulator parameters (lengths over ``d2``).
+
+    Returns
+    -------
+    ndarray of int
+        Twice the number of admissible real roots of the sextic ``S``.
+
+    Examples
+    --------
+    The manipulator of the paper's Figure 1 has four cusps; Table 4 (a) none:
+
+    >>> count_cusps([2.0, 0.21], [1.5, 0.05], [1.0, 0.1]).tolist()
+    [4, 0]
+    """
+    *_, ok = _cusp_candidates(d3, d4, r2)
+    return 2 * ok.sum(axis=-1)
+
+
+@dataclass(frozen=True)
+class CuspPoints:
+    """Cusp (or node) points of the section with their configurations.
+
+    Attributes
+    ----------
+    points : ndarray, shape (n, 2)
+        ``(rho, z)`` in the half-plane section, sorted by ``z`` then ``rho``.
+    theta : ndarray, shape (n, 3) or (n, 2, 3)
+        A joint configuration (``theta1 = 0``) reaching each point on the
+        singular curve: one per cusp; for nodes, one per branch.
+    """
+
+    points: np.ndarray
+    theta: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.points)
+
+    @property
+    def rho(self) -> np.ndarray:
+        return self.points[:, 0]
+
+    @property
+    def z(self) -> np.ndarray:
+        return self.points[:, 1]
+
+
+def _section(points3: np.ndarray) -> np.ndarray:
+    return np.column_stack([np.hypot(points3[:, 0], points3[:, 1]), points3[:, 2]])
+
+
+def _polish_sextic(m: Manipulator, t: float) -> float:
+    c = cusp_sextic(m.d3, m.d4, m.r2)
+    dc = np.polyder(c)
+    for _ in range(4):
+        d = np.polyval(dc, t)
+        if d == 0:
+            break
+        t = t - np.polyval(c, t) / d
+    return float(t)
+
+
+def cusp_points(m: Manipulator) -> CuspPoints:
+    """The cusp points of ``m`` in the section, with their configurations.
+
+    Each is checked to be a triple root of the quartic (4) at its image.
+
+    Examples
+    --------
+    >>> from cuspidal import Manipulator
+    >>> cp = cusp_points(Manipulator(2, 1.5, 1))    # paper, Figure 1
+    >>> len(cp)
+    4
+    """
+    t, th3, c2, A, B, ok = _cusp_candidates(m.d3, m.d4, m.r2)
+    thetas = []
+    for ti in t[ok]:
+        ti = _polish_sextic(m, ti)
+        th3i = 2.0 * np.arctan(ti)
+        s3, c3 = np.sin(th3i), np.cos(th3i)
+        c2i = -s3 / (m.d3 * s3 - m.r2 * c3)
+        th2 = np.arccos(np.clip(c2i, -1.0, 1.0))
+        for sgn in (1.0, -1.0):
+            thetas.append((0.0, sgn * th2, th3i))
+    theta = np.array(thetas, dtype=float).reshape(-1, 3)
+    pts = _section(fk(m, theta)) if len(theta) else np.empty((0, 2))
+    order = np.lexsort((pts[:, 0], pts[:, 1])) if len(pts) else np.empty(0, int)
+    return CuspPoints(pts[order], theta[order])
+
+
+def node_points(m: Manipulator, tol: float = 1e-9) -> CuspPoints:
+    """Nodes of the critical curves: points with two distinct real double roots.
+
+    Solved exactly on the spheres ``R = d4^2 +- sqrt(((d3-1)^2 + r2^2)
+    ((d3+1)^2 + r2^2))``: there ``u = m0`` follows linearly from
+    ``e b^2 = a d^2``, then ``Z = z^2``; the point is kept when
+    ``4 a b c = b^3 + 8 a^2 d`` holds, ``Z >= 0``, ``rho^2 > 0`` and the
+    double roots ``t^2 + p t + q`` (``p = b / 2a``, ``q = d / b``) are real and
+    distinct.
+
+    Returns
+    -------
+    CuspPoints
+        ``points`` of shape (n, 2) and ``theta`` of shape (n, 2, 3): the two
+        configurations (one per branch) reaching each node.
+    """
+    d3, d4, r2 = m.d3, m.d4, m.r2
+    root = np.sqrt(((d3 - 1.0) ** 2 + r2**2) * ((d3 + 1.0) ** 2 + r2**2))
+    pts, ths = [], []
+    for R in (d4 * d4 + root, d4 * d4 - root):
+        if R <= 0.0:
+            continue
+        m0_of_R = quartic_m(m, R, 0.0)[0]  # m0 with Z = 0; m0 = m0_of_R + Z
+        co0 = quartic_coefficients(m, R, 0.0)
+        a0, b, c0, dd, e0 = co0
+        den = b * b - dd * dd
+        if den == 0.0:
+            continue
+        # e b^2 = a d^2 with a = a0 + Z, e = e0 + Z
+        Z = float((a0 * dd * dd - e0 * b * b) / den)
+        if Z < -tol * max(1.0, R):
+            continue
+        Z = max(Z, 0.0)
+        if R - Z <= 0.0:
+            continue
+        a, c, e = a0 + Z, c0 + 2.0 * Z, e0 + Z
+        scale = max(abs(a), abs(b), abs(c), abs(dd), abs(e)) ** 3
+        if abs(4 * a * b * c - b**3 - 8 * a * a * dd) > 1e-8 * scale:
+            continue
+        p, q = b / (2.0 * a), dd / b
+        disc = p * p - 4.0 * q
+        if disc <= tol * max(1.0, p * p):
+            continue
+        tt = np.array([(-p + np.sqrt(disc)) / 2.0, (-p - np.sqrt(disc)) / 2.0])
+        z = np.sqrt(Z)
+        for zs in ([z, -z] if z > 0 else [0.0]):
+            pair = []
+            for ti in tt:
+                th3 = 2.0 * np.arctan(ti)
+                A = d3 + d4 * np.cos(th3)
+                Bv = r2 + d4 * np.sin(th3)
+                c2 = (R - 1.0 - A * A - Bv * Bv) / (2.0 * A)
+                s2 = -zs / A
+                th2 = np.arctan2(s2, c2)
+                pair.append((0.0, th2, th3))
+            pts.append((np.sqrt(R - Z), zs))
+            ths.append(pair)
+        _ = m0_of_R
+    P = np.array(pts, dtype=float).reshape(-1, 2)
+    T = np.array(ths, dtype=float).reshape(-1, 2, 3)
+    order = np.lexsort((P[:, 0], P[:, 1])) if len(P) else np.empty(0, int)
+    return CuspPoints(P[order], T[order])

@@ -1,0 +1,247 @@
+"""Forward kinematics, Jacobian and the inverse-kinematics quartic.
+
+The family studied by Baili, Wenger and Chablat (2003) is the orthogonal 3R
+positioning manipulator written in modified Denavit--Hartenberg parameters
+(Khalil--Kleinfinger convention, ``T_i = Rx(alpha_i) Tx(d_i) Rz(theta_i)
+Tz(r_i)``) with
+
+* ``alpha1 = 0, d1 = 0, r1 = 0``,
+* ``alpha2 = -90 deg, d2 = 1, r2``,
+* ``alpha3 = +90 deg, d3, r3 = 0``,
+* the end point at distance ``d4`` along ``x3``.
+
+All lengths are divided by ``d2``, so a manipulator is the triple
+``(d3, d4, r2)`` of positive reals.  With ``A = d3 + d4 cos(theta3)`` and
+``B = r2 + d4 sin(theta3)`` the forward kinematics (paper, equation 2) read::
+
+    x = cos(theta1) (1 + A cos(theta2)) - sin(theta1) B
+    y = sin(theta1) (1 + A cos(theta2)) + cos(theta1) B
+    z = -A sin(theta2)
+
+so that ``rho**2 = x**2 + y**2 = (1 + A cos theta2)**2 + B**2``.
+"""
+from __future__ import annotations
+
+import math
+import numbers
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = [
+    "Manipulator",
+    "validate_length",
+    "mdh_transform",
+    "fk",
+    "jacobian",
+    "det_jacobian",
+    "quartic_m",
+    "quartic_coefficients",
+]
+
+
+def validate_length(name: str, value) -> float:
+    """Return ``value`` as a float after checking it is a finite length > 0.
+
+    Raises
+    ------
+    ValueError
+        If ``value`` is a bool, not a real number, NaN, infinite, zero or
+        negative.  The message names the parameter and the allowed range.
+    """
+    allowed = f"{name} must be a finite real number > 0 (a length divided by d2)"
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise ValueError(f"{allowed}; got {value!r} of type {type(value).__name__}")
+    v = float(value)
+    if math.isnan(v) or math.isinf(v):
+        raise ValueError(f"{allowed}; got {v!r}")
+    if v <= 0.0:
+        raise ValueError(f"{allowed}; got {v!r}")
+    return v
+
+
+@dataclass(frozen=True)
+class Manipulator:
+    """An orthogonal 3R manipulator of the paper's family.
+
+    Parameters
+    ----------
+    d3, d4, r2 : float
+        Modified-DH lengths divided by ``d2`` (each a finite real > 0).
+
+    Examples
+    --------
+    The manipulator of the paper's Figure 1 (``d2 = 1, d3 = 2, d4 = 1.5,
+    r2 = 1``):
+
+    >>> m = Manipulator(d3=2, d4=1.5, r2=1)
+    >>> m.fk([0.0, 0.0, 0.0]).round(6).tolist()
+    [4.5, 1.0, -0.0]
+    """
+
+    d3: float
+    d4: float
+    r2: float
+
+    def __post_init__(self) -> None:
+        for name in ("d3", "d4", "r2"):
+            object.__setattr__(self, name, validate_length(name, getattr(self, name)))
+
+    # -- kinematics -------------------------------------------------------
+    def fk(self, theta) -> np.ndarray:
+        """Forward kinematics, joint angles (..., 3) -> points (..., 3)."""
+        return fk(self, theta)
+
+    def jacobian(self, theta) -> np.ndarray:
+        """Jacobian ``d(x, y, z)/d(theta1, theta2, theta3)``, shape (..., 3, 3)."""
+        return jacobian(self, theta)
+
+    def det_jacobian(self, theta2, theta3) -> np.ndarray:
+        """Determinant of the Jacobian (independent of theta1), vectorized."""
+        return det_jacobian(self, theta2, theta3)
+
+    def quartic_coefficients(self, R, Z) -> np.ndarray:
+        """Coefficients ``(a, b, c, d, e)`` of the quartic (4), shape (..., 5)."""
+        return quartic_coefficients(self, R, Z)
+
+    def ik(self, point) -> np.ndarray:
+        """Every real inverse-kinematic solution of a point, shape (n, 3).
+
+        See :func:`cuspidal.ik.ik`.
+        """
+        from .ik import ik
+
+        return ik(self, point)
+
+    def n_ik(self, rho, z) -> np.ndarray:
+        """Number of real IK solutions at section points ``(rho, z)``.
+
+        See :func:`cuspidal.ik.n_ik`.
+        """
+        from .ik import n_ik
+
+        return n_ik(self, rho, z)
+
+    @property
+    def params(self) -> tuple[float, float, float]:
+        """The triple ``(d3, d4, r2)``."""
+        return (self.d3, self.d4, self.r2)
+
+
+def mdh_transform(alpha: float, d: float, theta: float, r: float) -> np.ndarray:
+    """Modified-DH (Khalil--Kleinfinger) homogeneous transform.
+
+    ``T = Rx(alpha) Tx(d) Rz(theta) Tz(r)``.  Used to check the closed-form
+    forward kinematics against the product of the link transforms.
+    """
+    ca, sa, ct, st = math.cos(alpha), math.sin(alpha), math.cos(theta), math.sin(theta)
+    return np.array(
+        [
+            [ct, -st, 0.0, d],
+            [ca * st, ca * ct, -sa, -r * sa],
+            [sa * st, sa * ct, ca, r * ca],
+            [0.0, 0.0, 0.0, 1.0],
+        ]
+    )
+
+
+def _angles(theta) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    th = np.asarray(theta, dtype=float)
+    if th.shape[-1:] != (3,):
+        raise ValueError(f"theta must have shape (..., 3); got {th.shape}")
+    return th[..., 0], th[..., 1], th[..., 2]
+
+
+def fk(m: Manipulator, theta) -> np.ndarray:
+    """Forward kinematics (paper, equation 2), vectorized over ``theta[..., 3]``."""
+    t1, t2, t3 = _angles(theta)
+    A = m.d3 + m.d4 * np.cos(t3)
+    B = m.r2 + m.d4 * np.sin(t3)
+    u = 1.0 + A * np.cos(t2)
+    c1, s1 = np.cos(t1), np.sin(t1)
+    return np.stack([c1 * u - s1 * B, s1 * u + c1 * B, -A * np.sin(t2)], axis=-1)
+
+
+def jacobian(m: Manipulator, theta) -> np.ndarray:
+    """Jacobian matrix of :func:`fk`, shape (..., 3, 3), columns per joint."""
+    t1, t2, t3 = _angles(theta)
+    c1, s1 = np.cos(t1), np.sin(t1)
+    c2, s2 = np.cos(t2), np.sin(t2)
+    c3, s3 = np.cos(t3), np.sin(t3)
+    A = m.d3 + m.d4 * c3
+    B = m.r2 + m.d4 * s3
+    u = 1.0 + A * c2
+    dA3, dB3 = -m.d4 * s3, m.d4 * c3
+    J = np.empty(np.shape(t1) + (3, 3))
+    J[..., 0, 0] = -s1 * u - c1 * B
+    J[..., 1, 0] = c1 * u - s1 * B
+    J[..., 2, 0] = 0.0
+    J[..., 0, 1] = -c1 * A * s2
+    J[..., 1, 1] = -s1 * A * s2
+    J[..., 2, 1] = -A * c2
+    J[..., 0, 2] = c1 * dA3 * c2 - s1 * dB3
+    J[..., 1, 2] = s1 * dA3 * c2 + c1 * dB3
+    J[..., 2, 2] = -dA3 * s2
+    return J
+
+
+def det_jacobian(m: Manipulator, theta2, theta3) -> np.ndarray:
+    """Determinant of the Jacobian, in factorised form.
+
+    ``det J = d4 (d3 + d4 cos theta3) (sin theta3 + cos theta2 (d3 sin theta3
+    - r2 cos theta3))``.  It does not depend on ``theta1``.  The first factor
+    ``d3 + d4 cos theta3`` (the end point on the axis of joint 2) vanishes on
+    two lines ``theta3 = +-arccos(-d3/d4)`` when ``d4 > d3``; the second one
+    vanishes on two closed curves ``tan theta3 = r2 cos theta2 / (1 + d3 cos
+    theta2)``.
+    """
+    c2 = np.cos(theta2)
+    c3, s3 = np.cos(theta3), np.sin(theta3)
+    return m.d4 * (m.d3 + m.d4 * c3) * (s3 + c2 * (m.d3 * s3 - m.r2 * c3))
+
+
+def quartic_m(m: Manipulator, R, Z) -> tuple:
+    """The coefficients ``m0 .. m5`` of the IK equation (3), as derived.
+
+    ``m5 cos^2 + m4 sin^2 + m3 cos sin + m2 cos + m1 sin + m0 = 0`` in
+    ``theta3``, with ``R = x^2 + y^2 + z^2``, ``Z = z^2`` and
+    ``L = d3^2 + d4^2 + r2^2``.  The paper prints ``m2`` twice in (3) (the
+    ``sin theta3`` term is ``m1``) and ``m3 = 2 r2 d3 d4``; the derivation
+    gives ``m3 = 2 r2 d3 d4^2`` (see the Problem-formulation chapter).
+    """
+    R = np.asarray(R, dtype=float)
+    Z = np.asarray(Z, dtype=float)
+    d3, d4, r2 = m.d3, m.d4, m.r2
+    L = d3 * d3 + d4 * d4 + r2 * r2
+    m0 = -(R - Z) + r2 * r2 + (R + 1.0 - L) ** 2 / 4.0
+    m1 = (L - R + 1.0) * d4 * r2
+    m2 = (L - R - 1.0) * d4 * d3
+    m3 = 2.0 * r2 * d3 * d4 * d4 + 0.0 * R
+    m4 = d4 * d4 * (r2 * r2 + 1.0) + 0.0 * R
+    m5 = d3 * d3 * d4 * d4 + 0.0 * R
+    return m0, m1, m2, m3, m4, m5
+
+
+def quartic_coefficients(m: Manipulator, R, Z) -> np.ndarray:
+    """Coefficients ``(a, b, c, d, e)`` of ``P(t)`` (paper, equation 4).
+
+    ``P(t) = a t^4 + b t^3 + c t^2 + d t + e`` with ``t = tan(theta3/2)``;
+    returned with shape ``np.broadcast(R, Z).shape + (5,)``.
+
+    Examples
+    --------
+    >>> m = Manipulator(2, 1.5, 1)
+    >>> m.quartic_coefficients(21.25, 0.0).round(6).tolist()  # theta = 0
+    [90.0, -57.0, 72.0, -21.0, 0.0]
+    """
+    m0, m1, m2, m3, m4, m5 = quartic_m(m, R, Z)
+    return np.stack(
+        [
+            m5 - m2 + m0,
+            -2.0 * m3 + 2.0 * m1,
+            -2.0 * m5 + 4.0 * m4 + 2.0 * m0,
+            2.0 * m3 + 2.0 * m1,
+            m5 + m2 + m0,
+        ],
+        axis=-1,
+    )

@@ -1,0 +1,247 @@
+"""Singular curves on the joint torus and their images in the workspace.
+
+With ``c_i = cos(theta_i)`` and ``s_i = sin(theta_i)`` the Jacobian
+determinant factorises (see :func:`cuspidal.kinematics.det_jacobian`) as::
+
+    det J = d4 * F1(theta3) * F2(theta2, theta3)
+    F1 = d3 + d4 c3                       (end point on the axis of joint 2)
+    F2 = s3 + c2 (d3 s3 - r2 c3)
+
+* ``F2 = 0`` is always two disjoint closed curves, each a graph over
+  ``theta2``: ``theta3 = atan2(r2 c2, 1 + d3 c2) + k pi`` (``k = 0, 1``), since
+  the vector ``(1 + d3 c2, r2 c2)`` never vanishes for ``r2 > 0``.  Both wind
+  once along the ``theta2`` generator: homotopy class ``(1, 0)``.
+* ``F1 = 0`` is empty for ``d4 < d3``, the double line ``theta3 = pi`` for
+  ``d4 = d3`` and the two lines ``theta3 = +-arccos(-d3/d4)`` for ``d4 > d3``.
+  Each such line maps to a single point of the section (the end point lies on
+  the axis of joint 2, so ``theta2`` does not move it).
+
+The images of the ``F2`` curves in the half-plane section
+``(rho, z) = (sqrt(x^2 + y^2), z)`` are the critical-value curves.  On them
+``cos theta2 = -s3 / (d3 s3 - r2 c3)``.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .kinematics import Manipulator
+
+__all__ = [
+    "SingularCurve",
+    "f2_theta3",
+    "f1_theta3",
+    "singular_curves",
+    "crossing_points",
+    "is_generic",
+    "arc_point",
+    "critical_curves",
+    "f1_points",
+    "count_jumps",
+    "homotopy_class",
+]
+
+TWO_PI = 2.0 * np.pi
+
+
+def wrap(angle):
+    """Wrap angles to ``[-pi, pi)``."""
+    return (np.asarray(angle, dtype=float) + np.pi) % TWO_PI - np.pi
+
+
+def f2_theta3(m: Manipulator, theta2, branch: int = 0) -> np.ndarray:
+    """``theta3`` on the ``F2 = 0`` curve number ``branch`` (0 or 1), unwrapped.
+
+    Branch 0 passes through ``theta3 = 0`` at ``theta2 = +-pi/2``; branch 1 is
+    branch 0 shifted by ``pi``.
+    """
+    c2 = np.cos(theta2)
+    return np.arctan2(m.r2 * c2, 1.0 + m.d3 * c2) + branch * np.pi
+
+
+def f1_theta3(m: Manipulator) -> np.ndarray:
+    """The values of ``theta3`` of the ``F1 = 0`` lines (empty if ``d4 < d3``)."""
+    if m.d4 < m.d3:
+        return np.empty(0)
+    if m.d4 == m.d3:
+        return np.array([np.pi])
+    a = np.arccos(-m.d3 / m.d4)
+    return np.array([a, -a])
+
+
+@dataclass(frozen=True)
+class SingularCurve:
+    """One closed singular curve on the torus ``(theta2, theta3)``.
+
+    Attributes
+    ----------
+    factor : str
+        ``'F1'`` or ``'F2'``.
+    branch : int
+        Index of the curve within its factor.
+    theta : ndarray, shape (n, 2)
+        Unwrapped polyline ``(theta2, theta3)``, closed (last point = first
+        point plus a multiple of ``2 pi`` in each coordinate).
+    """
+
+    factor: str
+    branch: int
+    theta: np.ndarray
+
+    @property
+    def wrapped(self) -> np.ndarray:
+        """The polyline wrapped into the square ``[-pi, pi)^2``."""
+        return wrap(self.theta)
+
+    def segments(self) -> list[np.ndarray]:
+        """Pieces of the wrapped polyline between crossings of the square's sides.
+
+        Each piece is continuous in the square; a plot of the pieces shows the
+        curve cut along the generators, as in the paper's figures.
+        """
+        w = self.wrapped
+        jump = np.any(np.abs(np.diff(w, axis=0)) > np.pi, axis=1)
+        cuts = np.flatnonzero(jump) + 1
+        return [p for p in np.split(w, cuts) if len(p) > 1]
+
+    @property
+    def jumps(self) -> tuple[int, int]:
+        """Signed numbers of jumps across the sides, ``(n2, n3)`` (Section 2.4)."""
+        return count_jumps(self.wrapped)
+
+
+def count_jumps(wrapped: np.ndarray) -> tuple[int, int]:
+    """Count the signed jumps of a closed polyline drawn in the square.
+
+    The paper's rule (Section 2.4): follow the curve; each time it jumps from
+    one side of the square to the opposite one, ``n_i`` increases or
+    decreases by one according to whether the jump goes from ``pi`` to
+    ``-pi`` or from ``-pi`` to ``pi``.  The polyline must be sampled finely
+    enough that a step of more than ``pi`` in a coordinate is a jump.
+
+    Examples
+    --------
+    A line along the ``theta2`` generator (the paper's L1):
+
+    >>> t = np.linspace(-np.pi, np.pi, 50)[:-1]
+    >>> count_jumps(np.column_stack([t, 0.3 + 0 * t]))
+    (1, 0)
+    """
+    w = np.asarray(wrapped, dtype=float)
+    closed = np.vstack([w, w[:1]])
+    d = np.diff(closed, axis=0)
+    n = [0, 0]
+    for i in range(2):
+        n[i] = int(np.sum(d[:, i] < -np.pi) - np.sum(d[:, i] > np.pi))
+    return (n[0], n[1])
+
+
+def homotopy_class(curves) -> str:
+    """The homotopy class ``n(n2, n3)`` of a set of singular loops (Section 2.4).
+
+    Each loop's jumps are normalised for orientation (first non-zero entry
+    positive).  Loops of different classes are joined by ``+``, e.g.
+    ``'1(0,0)+2(1,0)'``, as in the paper's list of eight classes.
+    """
+    counts: dict[tuple[int, int], int] = {}
+    for c in curves:
+        j = c.jumps if isinstance(c, SingularCurve) else count_jumps(c)
+        if j[0] < 0 or (j[0] == 0 and j[1] < 0):
+            j = (-j[0], -j[1])
+        counts[j] = counts.get(j, 0) + 1
+    return "+".join(f"{n}({j[0]},{j[1]})" for j, n in sorted(counts.items()))
+
+
+def singular_curves(m: Manipulator, n: int = 721) -> list[SingularCurve]:
+    """The singular curves of ``m`` on the torus, as closed polylines.
+
+    ``n`` points per curve over ``theta2 in [-pi, pi]``.  Returns the two
+    ``F2`` curves, then the ``F1`` lines (none if ``d4 < d3``).
+    """
+    th2 = np.linspace(-np.pi, np.pi, n)
+    curves = []
+    for k in (0, 1):
+        th3 = np.unwrap(f2_theta3(m, th2, k))
+        curves.append(SingularCurve("F2", k, np.column_stack([th2, th3])))
+    for k, a in enumerate(f1_theta3(m)):
+        curves.append(SingularCurve("F1", k, np.column_stack([th2, np.full(n, a)])))
+    return curves
+
+
+def crossing_points(m: Manipulator) -> np.ndarray:
+    """Points of the torus where an ``F1`` line meets an ``F2`` curve.
+
+    At these points ``det J`` and its gradient vanish together, so the
+    manipulator is not generic (paper, condition (1)).  On the line
+    ``theta3 = a`` (``cos a = -d3/d4``) the ``F2`` equation reads
+    ``cos theta2 = sin a / (r2 cos a - d3 sin a)``.
+
+    Returns
+    -------
+    ndarray, shape (n, 2)
+        ``(theta2, theta3)`` in ``[-pi, pi)``; empty when the manipulator has
+        no such point.  A tangency (``|cos theta2| = 1``) gives one point.
+    """
+    pts = []
+    for a in f1_theta3(m):
+        den = m.r2 * np.cos(a) - m.d3 * np.sin(a)
+        if den == 0.0:
+            continue
+        c2 = np.sin(a) / den
+        if abs(c2) <= 1.0:
+            t2 = np.arccos(c2)
+            for th2 in {t2, -t2}:
+                pts.append((float(wrap(th2)), float(wrap(a))))
+    return np.array(pts, dtype=float).reshape(-1, 2)
+
+
+def is_generic(m: Manipulator) -> bool:
+    """Whether the singularities are generic: no crossing and no double line.
+
+    Conditions (1) and (2) of the paper fail exactly at the crossing points of
+    :func:`crossing_points` and, for ``d4 = d3``, on the double line
+    ``theta3 = pi`` (where ``F1`` and its gradient vanish).  ``F2`` alone is
+    always regular: on ``F2 = 0``, ``dF2/dtheta3 = +-|(1 + d3 c2, r2 c2)|``.
+    """
+    return m.d4 != m.d3 and len(crossing_points(m)) == 0
+
+
+# --- the critical-value curves in the section (rho, z) ----------------------
+
+def arc_point(m: Manipulator, theta2, branch: int):
+    """Image of the point of ``F2`` curve ``branch`` above ``theta2``.
+
+    Returns ``(rho, z, theta3)`` with ``z = -A sin theta2``.  For
+    ``theta2 in [0, pi]`` and both branches, ``(rho, |z|)`` sweeps the upper
+    half of the critical curves, each branch once.
+    """
+    th2 = np.asarray(theta2, dtype=float)
+    th3 = f2_theta3(m, th2, branch)
+    c2, s2 = np.cos(th2), np.sin(th2)
+    A = m.d3 + m.d4 * np.cos(th3)
+    B = m.r2 + m.d4 * np.sin(th3)
+    rho = np.hypot(1.0 + A * c2, B)
+    return rho, -A * s2, th3
+
+
+def critical_curves(m: Manipulator, n: int = 1441) -> list[np.ndarray]:
+    """The critical-value curves in the section, one closed polyline per branch.
+
+    Each is an array of shape (n, 2) of ``(rho, z)``, the image of an ``F2``
+    curve sampled over ``theta2 in [-pi, pi]``.  The ``F1`` lines have points
+    as images: see :func:`f1_points`.
+    """
+    th2 = np.linspace(-np.pi, np.pi, n)
+    out = []
+    for k in (0, 1):
+        rho, z, _ = arc_point(m, th2, k)
+        out.append(np.column_stack([rho, z]))
+    return out
+
+
+def f1_points(m: Manipulator) -> np.ndarray:
+    """Section points ``(rho, 0)`` onto which a whole ``F1`` line maps."""
+    a = f1_theta3(m)
+    B = m.r2 + m.d4 * np.sin(a)
+    return np.column_stack([np.hypot(1.0, B), np.zeros_like(B)])
