@@ -74,15 +74,21 @@ book: $(STAMP) $(MATHJAX)
 # pytest exits 5 when it collects nothing: that is reported as a failure.
 test: unit nbval
 
+# run pytest, turning its exit code 5 ("no tests collected") into a loud error
+define pytest
+	rc=0; $(VENV)/bin/pytest $(1) || rc=$$?; \
+	if [ $$rc -eq 5 ]; then echo "ERROR: pytest $(1): no tests were collected" >&2; fi; \
+	exit $$rc
+endef
+
 unit: $(STAMP)
-	$(VENV)/bin/pytest
+	$(call pytest,)
 
 nbval: $(STAMP)
-	$(VENV)/bin/pytest --nbval --nbval-current-env --sanitize-with $(SANITIZE) \
-	    -p no:randomly -o addopts="" book/
+	$(call pytest,--nbval --nbval-current-env --sanitize-with $(SANITIZE) -p no:randomly -o addopts= book/)
 
 browser: $(STAMP)
-	$(VENV)/bin/pytest -m browser -o addopts="" tests/test_browser.py
+	$(call pytest,-m browser -o addopts= tests/test_browser.py)
 
 # --- notebooks executed in place -------------------------------------------
 notebooks: $(STAMP)

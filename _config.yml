@@ -1,6 +1,6 @@
 # Jupyter Book 1.x configuration (Sphinx based). Built from the repository root:
 #   jupyter-book build . -W --keep-going      (see the Makefile: `make book`)
-title: "cuspidal: Classification of one family of 3R positioning manipulators, re-derived"
+title: "cuspidal: one family of 3R manipulators, re-derived"
 author: The cuspidal contributors
 copyright: "2026"
 only_build_toc_files: true
@@ -73,4 +73,6 @@ sphinx:
       use_fullscreen_button: true
       navigation_with_keys: false
     nb_merge_streams: true
+    # text/markdown outputs (e.g. the status table) rendered with tables
+    nb_render_markdown_format: myst
     nb_execution_show_tb: true

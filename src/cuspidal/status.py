@@ -161,7 +161,8 @@ def artefact_status(art: Artefact, root: Path | None = None) -> dict[str, str]:
     data = root / "data"
     nb = root / "book" / f"{art.chapter}.ipynb"
     row = {"artefact": art.label, "what": art.description,
-           "chapter": f"{art.chapter_title} ({art.chapter}.ipynb)"}
+           "chapter": f"Chapter {int(art.chapter[:2])}, {art.chapter_title}",
+           "notebook": f"book/{art.chapter}.ipynb"}
     if not nb.is_file():
         return {**row, "status": NOT_YET, "detail": "chapter not written yet"}
     missing_files = [f for f in art.data_files if not (data / f).is_file()]
@@ -199,9 +200,9 @@ def reproduction_status(root: Path | None = None) -> list[dict[str, str]]:
 def status_markdown(rows: list[dict[str, str]] | None = None) -> str:
     """The status rows as a Markdown table."""
     rows = reproduction_status() if rows is None else rows
-    lines = ["| Paper artefact | What | Chapter | Status | Detail |",
-             "| --- | --- | --- | --- | --- |"]
+    lines = ["| Paper artefact | Reproduced in | Status |",
+             "| --- | --- | --- |"]
     for r in rows:
-        lines.append(f"| {r['artefact']} | {r['what']} | {r['chapter']} | "
-                     f"{r['status']} | {r['detail']} |")
+        lines.append(f"| **{r['artefact']}**: {r['what']} | {r['chapter']} | "
+                     f"{r['status']} ({r['detail']}) |")
     return "\n".join(lines)

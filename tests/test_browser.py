@@ -1,0 +1,144 @@
+"""Headless-Chromium check of the built HTML book (run after `make book`).
+
+Deselected by default (marker `browser`); `.ci/run` and `make browser` run it.
+Every page is loaded with all host names unresolvable, so the checks also
+prove that the page needs no network: MathJax must have typeset the equations
+(`mjx-container` elements, no raw `\\(` delimiters left in the text), every
+`<img>` must exist on disk, and no script, stylesheet, font or image may come
+from another host. Screenshots go to `_build/screenshots/` for a person to
+look at.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+from urllib.parse import unquote, urlparse
+
+import pytest
+import yaml
+from bs4 import BeautifulSoup
+
+pytestmark = pytest.mark.browser
+
+#: (notebook stem, must it be in the book already?)
+PAGES = [("01_introduction", True), ("03_problem_formulation", False)]
+
+SKIP_TEXT_IN = {"script", "style", "pre", "code", "textarea", "mjx-container", "mjx-assistive-mml"}
+
+
+def _chromium() -> str:
+    for name in (os.environ.get("CHROMIUM", ""), "chromium", "chromium-browser", "google-chrome"):
+        if name and shutil.which(name):
+            return shutil.which(name)
+    pytest.fail("no chromium on PATH: `apt-get install -y chromium` (.ci/run does it)")
+
+
+def _run_chromium(*args: str) -> subprocess.CompletedProcess:
+    with tempfile.TemporaryDirectory() as profile:
+        cmd = [
+            _chromium(), "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+            "--no-first-run", "--disable-background-networking", "--disable-component-update",
+            "--disable-sync", "--disable-dev-shm-usage", f"--user-data-dir={profile}",
+            # no name resolves: a page that needs the network fails the checks
+            "--host-resolver-rules=MAP * ~NOTFOUND",
+            "--virtual-time-budget=10000", *args,
+        ]
+        return subprocess.run(cmd, capture_output=True, text=True, timeout=180)
+
+
+@pytest.fixture(scope="module")
+def html_dir(repo_root) -> Path:
+    d = repo_root / "_build" / "html"
+    if not (d / "index.html").is_file():
+        pytest.fail("no built book: run `make book` first")
+    return d
+
+
+def _page(html_dir: Path, repo_root: Path, stem: str, required: bool) -> Path:
+    page = html_dir / "book" / f"{stem}.html"
+    if not page.is_file():
+        toc = yaml.safe_load((repo_root / "_toc.yml").read_text())
+        in_toc = f"book/{stem}" in {c.get("file") for c in toc.get("chapters") or []}
+        if required or in_toc:
+            pytest.fail(f"{page} was not built")
+        pytest.skip(f"{stem} is not in the book yet")
+    return page
+
+
+@pytest.fixture(scope="module")
+def dom_cache():
+    return {}
+
+
+def _dom(page: Path, cache: dict) -> BeautifulSoup:
+    if page not in cache:
+        proc = _run_chromium("--dump-dom", page.as_uri())
+        assert proc.returncode == 0, proc.stderr[-2000:]
+        cache[page] = BeautifulSoup(proc.stdout, "html.parser")
+    return cache[page]
+
+
+def _is_external(url: str) -> bool:
+    u = url.strip()
+    return u.startswith("//") or urlparse(u).scheme in ("http", "https", "ftp", "ws", "wss")
+
+
+@pytest.mark.parametrize("stem,required", PAGES)
+def test_mathjax_typeset_offline(html_dir, repo_root, dom_cache, stem, required):
+    soup = _dom(_page(html_dir, repo_root, stem, required), dom_cache)
+    assert soup.find_all("mjx-container"), "MathJax typeset nothing"
+    raw = []
+    for text in soup.find_all(string=True):
+        if any(p.name in SKIP_TEXT_IN for p in text.parents):
+            continue
+        if "\\(" in text or "\\[" in text:
+            raw.append(text.strip()[:80])
+    assert not raw, f"raw LaTeX delimiters left untypeset: {raw[:5]}"
+
+
+@pytest.mark.parametrize("stem,required", PAGES)
+def test_images_exist_on_disk(html_dir, repo_root, dom_cache, stem, required):
+    page = _page(html_dir, repo_root, stem, required)
+    soup = _dom(page, dom_cache)
+    for img in soup.find_all("img"):
+        src = img.get("src", "")
+        assert src and not _is_external(src), f"image from another host: {src!r}"
+        if src.startswith("data:"):
+            continue
+        target = (page.parent / unquote(urlparse(src).path)).resolve()
+        assert target.is_file(), f"<img src={src!r}> does not exist on disk ({target})"
+
+
+@pytest.mark.parametrize("stem,required", PAGES)
+def test_no_resource_from_another_host(html_dir, repo_root, dom_cache, stem, required):
+    page = _page(html_dir, repo_root, stem, required)
+    soups = [_dom(page, dom_cache), BeautifulSoup(page.read_text(encoding="utf-8"), "html.parser")]
+    for soup in soups:  # the DOM after every script ran, and the file as served
+        for tag, attr in (("script", "src"), ("link", "href"), ("img", "src"),
+                          ("iframe", "src"), ("source", "src"), ("embed", "src")):
+            for el in soup.find_all(tag):
+                url = el.get(attr)
+                if not url:
+                    continue
+                if tag == "link" and not ({"stylesheet", "preload", "icon", "modulepreload",
+                                           "prefetch", "preconnect"} & set(el.get("rel", []))):
+                    continue  # plain hyperlinks-like <link rel=index> are not loaded
+                assert not _is_external(url), f"{page.name}: <{tag} {attr}={url!r}>"
+        for style in soup.find_all("style"):
+            css = style.get_text()
+            assert "url(http" not in css and "@import url(//" not in css, css[:200]
+
+
+@pytest.mark.parametrize("stem,required", PAGES)
+def test_screenshot(html_dir, repo_root, stem, required):
+    page = _page(html_dir, repo_root, stem, required)
+    out = repo_root / "_build" / "screenshots" / f"{stem}.png"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.unlink(missing_ok=True)
+    proc = _run_chromium(f"--screenshot={out}", "--window-size=1280,2000", page.as_uri())
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert out.is_file() and out.stat().st_size > 10_000
