@@ -1,3 +1,51 @@
-"""cuspidal: re-derivation of Baili, Wenger & Chablat (ICAR 2003)."""
+"""cuspidal: re-derivation of Baili, Wenger & Chablat (ICAR 2003).
+
+Orthogonal 3R positioning manipulators (modified DH, ``alpha2 = -90 deg``,
+``alpha3 = 90 deg``, ``r3 = 0``, lengths over ``d2``): kinematics, singular
+curves, aspects, genericity, homotopy classes, cusps, nodes, regions of the
+workspace with their numbers of IK solutions, and one :func:`classify`.
+"""
+
+from .aspects import Aspects, aspects
+from .classify import Classification, classify
+from .cusps import CuspPoints, count_cusps, cusp_points, node_points
+from .ik import Regions, ik, n_ik, workspace_regions
+from .kinematics import Manipulator, det_jacobian, fk, jacobian, quartic_coefficients
+from .singularities import (
+    SingularCurve,
+    critical_curves,
+    crossing_points,
+    f1_points,
+    homotopy_class,
+    is_generic,
+    singular_curves,
+)
 
 __version__ = "0.1.0"
+
+__all__ = [
+    "Aspects",
+    "Classification",
+    "CuspPoints",
+    "Manipulator",
+    "Regions",
+    "SingularCurve",
+    "aspects",
+    "classify",
+    "count_cusps",
+    "critical_curves",
+    "crossing_points",
+    "cusp_points",
+    "det_jacobian",
+    "f1_points",
+    "fk",
+    "homotopy_class",
+    "ik",
+    "is_generic",
+    "jacobian",
+    "n_ik",
+    "node_points",
+    "quartic_coefficients",
+    "singular_curves",
+    "workspace_regions",
+]

@@ -1,0 +1,205 @@
+"""One call that classifies a manipulator by every criterion of the paper."""
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from .aspects import aspects
+from .cusps import count_cusps, node_points
+from .ik import workspace_regions
+from .kinematics import Manipulator
+from .singularities import homotopy_class, is_generic, singular_curves
+
+__all__ = ["Classification", "classify", "degenerate_surface", "DEGENERACY_TOL"]
+
+#: A manipulator whose normalised distance ``|p| / |grad p|`` to a separating
+#: surface ``p = 0`` is below this value is reported as degenerate.
+DEGENERACY_TOL = 1e-9
+
+
+@dataclass(frozen=True)
+class Classification:
+    """The classification of one manipulator (paper, Sections 2 and 4).
+
+    Attributes
+    ----------
+    d3, d4, r2 : float
+        The manipulator.
+    n_cusps : int
+        Cusp points in the half-plane section ``(rho >= 0, z)``.
+    n_nodes : int
+        Nodes (two distinct double roots) in the section.
+    n_aspects : int
+        Components of the torus minus the singular set (the definition).
+    n_aspects_merged : int
+        The same with regions touching only at a crossing point taken as one;
+        the paper's counts agree with this convention.
+    generic : bool
+        No crossing of singular curves (paper, Section 2.3).
+    n_ik_max : int
+        2 (binary) or 4 (quaternary).
+    homotopy : str or None
+        ``'n(n2,n3)'`` for generic quaternary manipulators, else None.
+    void : bool
+        A region with no solution enclosed inside the workspace section.
+    n_regions : int
+        Regions of the section bounded by the critical curves.
+    region_counts : tuple of int
+        Their numbers of IK solutions, sorted.
+    cuspidal : bool
+        ``n_cusps > 0`` (the characterisation of the paper's reference [9]).
+    degenerate : str or None
+        The separating surface the manipulator lies on (within
+        :data:`DEGENERACY_TOL`), or None.
+    """
+
+    d3: float
+    d4: float
+    r2: float
+    n_cusps: int
+    n_nodes: int
+    n_aspects: int
+    n_aspects_merged: int
+    generic: bool
+    n_ik_max: int
+    homotopy: str | None
+    void: bool
+    n_regions: int
+    region_counts: tuple[int, ...]
+    cuspidal: bool
+    degenerate: str | None
+
+    @property
+    def kind(self) -> str:
+        """``'binary'`` or ``'quaternary'``."""
+        return "quaternary" if self.n_ik_max == 4 else "binary"
+
+    def as_dict(self) -> dict:
+        """A JSON-ready dictionary."""
+        d = asdict(self)
+        d["region_counts"] = list(self.region_counts)
+        d["kind"] = self.kind
+        return d
+
+    def to_json(self) -> str:
+        return json.dumps(self.as_dict(), indent=2, sort_keys=False)
+
+    def __str__(self) -> str:
+        cls = self.homotopy if self.homotopy else ("n.g." if not self.generic else "-")
+        lines = [
+            f"manipulator   d3 = {self.d3:g}, d4 = {self.d4:g}, r2 = {self.r2:g} (d2 = 1)",
+            f"cuspidal      {'yes' if self.cuspidal else 'no'} ({self.n_cusps} cusp points)",
+            f"IK solutions  {self.kind} (at most {self.n_ik_max})",
+            f"generic       {'yes' if self.generic else 'no'}",
+            f"aspects       {self.n_aspects_merged} (merged at crossings), {self.n_aspects} (strict)",
+            f"homotopy      {cls}",
+            f"nodes         {self.n_nodes}",
+            f"regions       {self.n_regions} with {list(self.region_counts)} solutions",
+            f"void          {'yes' if self.void else 'no'}",
+            f"degenerate    {self.degenerate if self.degenerate else 'no'}",
+        ]
+        return "\n".join(lines)
+
+
+def _surfaces():
+    """Separating surfaces ``name -> f(d3, d4, r2)`` with their gradients."""
+
+    def d3_eq_d4(d3, d4, r2):
+        return d3 - d4, np.array([1.0, -1.0, 0.0])
+
+    def tangent(sign):
+        def f(d3, d4, r2):
+            s = 1.0 + sign * d3
+            val = (d4 * d4 - d3 * d3) * s * s - r2 * r2 * d3 * d3
+            g = np.array(
+                [
+                    -2 * d3 * s * s + (d4 * d4 - d3 * d3) * 2 * s * sign - 2 * r2 * r2 * d3,
+                    2 * d4 * s * s,
+                    -2 * r2 * d3 * d3,
+                ]
+            )
+            return (val if d4 > d3 else np.inf), g
+
+        return f
+
+    return {
+        "d3 = d4 (the F1 lines appear)": d3_eq_d4,
+        "F1 line tangent to F2 at theta2 = pi": tangent(-1.0),
+        "F1 line tangent to F2 at theta2 = 0": tangent(+1.0),
+    }
+
+
+def degenerate_surface(d3: float, d4: float, r2: float, tol: float = DEGENERACY_TOL):
+    """Name of the separating surface through ``(d3, d4, r2)``, or None.
+
+    The surfaces checked are those where the aspects or the genericity
+    change (``d3 = d4`` and the tangencies of the ``F1`` lines with the
+    ``F2`` curves) and, when :mod:`cuspidal.cad` provides them, the surfaces
+    of the CAD of parameter space.  The test is ``|p| / |grad p| < tol``.
+    """
+    cands = dict(_surfaces())
+    try:  # the CAD's surfaces, if that module is available
+        from . import cad  # noqa: PLC0415
+
+        dist = getattr(cad, "surface_distances", None)
+        if dist is not None:
+            for name, dval in dist(d3, d4, r2).items():
+                if dval < tol:
+                    return name
+    except ImportError:
+        pass
+    for name, f in cands.items():
+        val, g = f(d3, d4, r2)
+        if not np.isfinite(val):
+            continue
+        if abs(val) / max(np.linalg.norm(g), 1e-300) < tol:
+            return name
+    return None
+
+
+def classify(m: Manipulator | tuple) -> Classification:
+    """Classify a manipulator by every criterion of the paper.
+
+    Parameters
+    ----------
+    m : Manipulator or (d3, d4, r2)
+
+    Examples
+    --------
+    The manipulator of the paper's Figure 1:
+
+    >>> from cuspidal import Manipulator
+    >>> c = classify(Manipulator(d3=2, d4=1.5, r2=1))
+    >>> c.n_cusps, c.kind, c.generic, c.homotopy
+    (4, 'quaternary', True, '2(1,0)')
+    """
+    if not isinstance(m, Manipulator):
+        m = Manipulator(*m)
+    asp = aspects(m)
+    generic = is_generic(m)
+    regions = workspace_regions(m)
+    n_cusps = int(count_cusps(m.d3, m.d4, m.r2))
+    n_ik_max = regions.n_ik_max
+    homotopy = homotopy_class(singular_curves(m)) if generic and n_ik_max == 4 else None
+    degenerate = degenerate_surface(m.d3, m.d4, m.r2)
+    if degenerate is None and asp.tangency:
+        degenerate = "tangency of singular curves"
+    return Classification(
+        d3=m.d3,
+        d4=m.d4,
+        r2=m.r2,
+        n_cusps=n_cusps,
+        n_nodes=len(node_points(m)),
+        n_aspects=asp.n_aspects,
+        n_aspects_merged=asp.n_aspects_merged,
+        generic=generic,
+        n_ik_max=n_ik_max,
+        homotopy=homotopy,
+        void=regions.void,
+        n_regions=regions.n_regions,
+        region_counts=tuple(regions.counts()),
+        cuspidal=n_cusps > 0,
+        degenerate=degenerate,
+    )
