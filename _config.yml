@@ -68,6 +68,12 @@ sphinx:
     mathjax_path: mathjax/tex-chtml.js
     # no require.js / widget bundles from a CDN
     nb_ipywidgets_js: {}
+    # the book's own numbering must not be mistaken for the paper's "Figure 1"
+    numfig_format:
+      figure: "Book fig. %s"
+      table: "Book table %s"
+      code-block: "Listing %s"
+      section: "Section %s"
     html_theme_options:
       use_download_button: true
       use_fullscreen_button: true

@@ -100,3 +100,24 @@ def test_npm_lock_matches_package_json(repo_root):
     assert re.fullmatch(r"3\.\d+\.\d+", wanted), "pin an exact mathjax 3.x version"
     assert lock["packages"][""]["dependencies"] == pkg["dependencies"]
     assert lock["packages"]["node_modules/mathjax"]["version"] == wanted
+
+
+def test_book_config_fails_on_errors_and_stays_offline(repo_root):
+    cfg = yaml.safe_load((repo_root / "_config.yml").read_text())
+    assert cfg["execute"]["execute_notebooks"] == "force"
+    assert cfg["execute"]["raise_on_error"] is True
+    sphinx = cfg["sphinx"]["config"]
+    assert "://" not in sphinx["mathjax_path"], "MathJax must come from the site itself"
+    assert sphinx["nb_ipywidgets_js"] == {}, "no require.js/widget bundles from a CDN"
+    for pattern in (".venv", "node_modules", "_build"):
+        assert pattern in cfg["exclude_patterns"]
+    makefile = (repo_root / "Makefile").read_text()
+    assert "unexport MPLBACKEND" in makefile
+    assert "-W --keep-going" in makefile
+
+
+def test_pytest_config(pyproject):
+    ini = pyproject["tool"]["pytest"]["ini_options"]
+    assert ini["testpaths"] == ["tests"]
+    assert {".venv", "node_modules", "_build"} <= set(ini["norecursedirs"])
+    assert {m.split(":")[0] for m in ini["markers"]} >= {"slow", "browser"}
