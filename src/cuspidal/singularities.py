@@ -95,15 +95,40 @@ class SingularCurve:
         return wrap(self.theta)
 
     def segments(self) -> list[np.ndarray]:
-        """Pieces of the wrapped polyline between crossings of the square's sides.
+        """Pieces of the curve in the square ``[-pi, pi]^2``, cut at its sides.
 
-        Each piece is continuous in the square; a plot of the pieces shows the
-        curve cut along the generators, as in the paper's figures.
+        Where the unwrapped polyline crosses a side of the square, the crossing
+        point is computed by linear interpolation and ends one piece and (on
+        the opposite side) starts the next, so that the plotted pieces reach
+        the sides, as in the paper's figures.
         """
-        w = self.wrapped
-        jump = np.any(np.abs(np.diff(w, axis=0)) > np.pi, axis=1)
-        cuts = np.flatnonzero(jump) + 1
-        return [p for p in np.split(w, cuts) if len(p) > 1]
+        th = self.theta
+        pieces: list[np.ndarray] = []
+        cur = [th[0]]
+        shift = np.floor((th[0] + np.pi) / TWO_PI) * TWO_PI
+        for p, q in zip(th[:-1], th[1:]):
+            # boundary crossings of the segment p -> q, in order along it
+            events = []
+            for i in range(2):
+                lo = np.floor((p[i] - shift[i] + np.pi) / TWO_PI)
+                hi = np.floor((q[i] - shift[i] + np.pi) / TWO_PI)
+                for k in range(int(min(lo, hi)) + 1, int(max(lo, hi)) + 1):
+                    edge = -np.pi + k * TWO_PI + shift[i]
+                    events.append(((edge - p[i]) / (q[i] - p[i]), i, 1 if hi > lo else -1))
+            for f, i, direction in sorted(events):
+                x = p + f * (q - p)
+                cur.append(x)
+                pieces.append(np.array(cur) - shift)
+                shift = shift.copy()
+                shift[i] += direction * TWO_PI
+                cur = [x]
+            cur.append(q)
+        pieces.append(np.array(cur) - shift)
+        return [
+            np.clip(pc, -np.pi, np.pi)
+            for pc in pieces
+            if len(pc) > 1 and np.ptp(pc, axis=0).max() > 0
+        ]
 
     @property
     def jumps(self) -> tuple[int, int]:

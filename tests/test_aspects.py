@@ -1,0 +1,75 @@
+import numpy as np
+import pytest
+from scipy import ndimage
+
+from cuspidal import Manipulator, aspects, crossing_points, is_generic
+
+
+def grid_components(m, n=1200, hole=0.0):
+    """Components of the torus minus {det J = 0}, from a sign grid with wrap.
+
+    ``hole``: pixels closer than this to a crossing point are removed, which
+    cuts regions that touch only there (the strict definition).
+    """
+    th = np.linspace(-np.pi, np.pi, n, endpoint=False) + np.pi / n
+    t2, t3 = np.meshgrid(th, th, indexing="ij")
+    s = np.sign(m.det_jacobian(t2, t3))
+    mask_keep = np.ones_like(s, dtype=bool)
+    for c2, c3 in crossing_points(m):
+        d2 = np.angle(np.exp(1j * (t2 - c2)))
+        d3 = np.angle(np.exp(1j * (t3 - c3)))
+        mask_keep &= np.hypot(d2, d3) > hole
+    labels = np.zeros(s.shape, dtype=int)
+    nlab = 0
+    for sign in (-1, 1):
+        lab, k = ndimage.label((s == sign) & mask_keep)
+        labels[lab > 0] = lab[lab > 0] + nlab
+        nlab += k
+    parent = list(range(nlab + 1))
+
+    def find(x):
+        while parent[x] != x:
+            parent[x] = parent[parent[x]]
+            x = parent[x]
+        return x
+
+    # glue opposite sides of the square (same-sign pixels only: a label is one sign)
+    edges = ((labels[0, :], labels[-1, :], s[0, :], s[-1, :]),
+             (labels[:, 0], labels[:, -1], s[:, 0], s[:, -1]))
+    for a, b, sa, sb in edges:
+        for x, y, u, v in zip(a, b, sa, sb):
+            if x and y and u == v:
+                ra, rb = find(x), find(y)
+                if ra != rb:
+                    parent[rb] = ra
+    return len({find(x) for x in range(1, nlab + 1)})
+
+
+GENERIC = [(2, 1.5, 1), (0.21, 0.05, 0.1), (0.21, 0.25, 0.19), (1.36, 0.75, 0.35), (1.97, 0.1, 1)]
+NON_GENERIC = [(0.75, 0.85, 0.52), (1.11, 1.4, 0.13), (1.5, 2.5, 0.5)]
+
+
+@pytest.mark.parametrize("p", GENERIC)
+def test_generic_aspects_against_sign_grid(p):
+    m = Manipulator(*p)
+    assert is_generic(m)
+    a = aspects(m)
+    assert a.n_aspects == a.n_aspects_merged == grid_components(m, n=600)
+    assert a.n_aspects == (2 if m.d4 < m.d3 else 4)
+
+
+@pytest.mark.parametrize("p", NON_GENERIC)
+def test_non_generic_strict_aspects_against_sign_grid_with_holes(p):
+    m = Manipulator(*p)
+    assert not is_generic(m)
+    a = aspects(m)
+    assert len(a.crossings) > 0
+    assert a.n_aspects == grid_components(m, n=1200, hole=0.02)
+    assert a.n_aspects_merged < a.n_aspects
+
+
+def test_aspect_samples_lie_in_distinct_aspects():
+    m = Manipulator(0.75, 0.85, 0.52)
+    a = aspects(m)
+    assert a.samples.shape == (a.n_aspects, 2)
+    assert np.all(np.abs(m.det_jacobian(a.samples[:, 0], a.samples[:, 1])) > 1e-6)
