@@ -1,0 +1,74 @@
+"""Tests of cuspidal.examples: Table 4 recomputed and its committed CSV."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from cuspidal import Manipulator, classify, ik, n_ik, paths
+from cuspidal.examples import (
+    EXAMPLES,
+    TABLE4_COLUMNS,
+    class_label,
+    cli_command,
+    example,
+    format_table,
+    printed_table4,
+    table4_csv,
+    table4_rows,
+)
+
+
+def test_committed_table4_is_regenerated():
+    assert paths.data_file("table4.csv").read_text() == table4_csv()
+
+
+def test_examples_match_printed_parameters():
+    printed = printed_table4()
+    assert [r["fig"] for r in printed] == list(EXAMPLES)
+    for r in printed:
+        assert_allclose((r["d3"], r["r2"], r["d4"]), EXAMPLES[r["fig"]])
+
+
+def test_rows_columns_and_class_rule():
+    rows = table4_rows()
+    assert [r["fig"] for r in rows] == list("abcdefgh")
+    for r in rows:
+        assert set(r) == set(TABLE4_COLUMNS)
+        if r["n_ik_max"] == 2:
+            assert r["class"] == "binary"
+        elif not r["generic"]:
+            assert r["class"] == "n.g."
+        assert r["cuspidal"] == ("Yes" if r["n_cusps"] > 0 else "No")
+        assert r["n_aspects_merged"] <= r["n_aspects"]
+
+
+def test_b_is_quaternary_by_forward_kinematics():
+    # four distinct IK solutions at an interior point of the small region,
+    # each mapped back onto the point by the forward kinematics
+    m = example("b")
+    point = np.array([1.018, 0.0, 0.02])
+    sols = ik(m, point)
+    assert len(sols) == 4 == int(n_ik(m, 1.018, 0.02))
+    assert_allclose(m.fk(sols), np.broadcast_to(point, (4, 3)), atol=1e-9)
+    assert np.min(np.abs(np.diff(np.sort(sols[:, 2])))) > 1e-3
+
+
+def test_c_on_d3_eq_d4_and_neighbours():
+    c = classify(example("c"))
+    assert c.degenerate and not c.generic
+    # just above d3 = d4 the F1 lines cross F2 until (d4^2-d3^2)(1-d3)^2 = r2^2 d3^2
+    d3, r2 = 0.21, 0.20
+    d4_max = np.sqrt(d3**2 + (r2 * d3 / (1 - d3)) ** 2)
+    assert not classify(Manipulator(d3, 0.5 * (d3 + d4_max), r2)).generic
+    assert classify(Manipulator(d3, d4_max + 0.003, r2)).generic
+
+
+def test_format_table_and_cli():
+    text = format_table([{"x": 1, "y": "ab"}, {"x": 10.5, "y": True}], ["x", "y"])
+    assert text.splitlines() == ["x     y", "----  ----", "1     ab", "10.5  true"]
+    assert cli_command(0.21, 0.19, 0.25) == "python -m cuspidal classify --d3 0.21 --d4 0.25 --r2 0.19"
+    with pytest.raises(ValueError, match="fig"):
+        example("z")
+    assert class_label(classify(example("h"))) == "2(1,0)"
