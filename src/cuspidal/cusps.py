@@ -97,8 +97,94 @@ def _cusp_candidates(d3, d4, r2, imag_tol: float = 1e-7):
     return t, th3, c2, A, B, ok
 
 
+def _admissible_bounds(d3, d4, r2):
+    """Ends of the admissible ``t`` intervals, where ``|cos theta2| < 1``.
+
+    ``|c2| < 1`` on the curve ``c2 = -s3 / D`` iff ``q1 q2 > 0`` with
+    ``q1 = r2 t^2 + 2 (d3 - 1) t - r2`` and ``q2 = r2 t^2 + 2 (d3 + 1) t - r2``
+    (``(D - s3)(D + s3)`` times ``(1 + t^2)^2``).  Their roots are ordered
+    ``a2 < a1 < 0 < b2 < b1``, and the admissible set is
+    ``(-inf, a2) U (a1, b2) U (b1, inf)``: the first and last pieces join
+    through ``t = inf`` into the arc of the F2 curve around ``theta3 = pi``.
+    """
+    s1 = np.sqrt((d3 - 1.0) ** 2 + r2 * r2)
+    s2 = np.sqrt((d3 + 1.0) ** 2 + r2 * r2)
+    # roots written without cancellation: the product of the roots is -1
+    a1 = -((d3 - 1.0) + s1) / r2
+    b2 = r2 / ((d3 + 1.0) + s2)
+    a2 = -((d3 + 1.0) + s2) / r2
+    with np.errstate(divide="ignore"):
+        b1 = np.where((d3 - 1.0) + s1 > 0, -1.0 / np.where(a1 == 0, 1.0, a1), np.inf)
+    return a2, a1, b2, b1
+
+
+def _sturm_chain(c: np.ndarray):
+    """Sturm sequences of many polynomials (rows of ``c``, highest first).
+
+    Returns the list of remainders (each normalised) and a mask of rows whose
+    chain is well conditioned (every degree drops by exactly one).
+    """
+    n = c.shape[-1] - 1
+    p0 = c / np.max(np.abs(c), axis=-1, keepdims=True)
+    p1 = p0[..., :-1] * np.arange(n, 0, -1)
+    p1 = p1 / np.max(np.abs(p1), axis=-1, keepdims=True)
+    chain = [p0, p1]
+    ok = np.abs(p0[..., 0]) > 1e-9
+    while chain[-1].shape[-1] > 1:
+        a, b = chain[-2], chain[-1]
+        # remainder of a / b, deg a = deg b + 1
+        q0 = a[..., :1] / b[..., :1]
+        r = a[..., 1:].copy()  # a - q0 t b, leading term dropped
+        r[..., :-1] -= q0 * b[..., 1:]
+        q1 = r[..., :1] / b[..., :1]
+        r = r[..., 1:] - q1 * b[..., 1:]
+        r = -r
+        scale = np.max(np.abs(r), axis=-1, keepdims=True)
+        ok &= scale[..., 0] > 1e-12
+        ok &= np.abs(r[..., 0]) > 1e-9 * scale[..., 0]
+        chain.append(r / np.where(scale == 0, 1.0, scale))
+    return chain, ok
+
+
+def _variations(chain, x):
+    """Sign variations of a Sturm chain at points ``x`` (finite or +-inf)."""
+    vals = []
+    for p in chain:
+        deg = p.shape[-1] - 1
+        if np.all(np.isfinite(x)):
+            v = p[..., 0]
+            for k in range(1, deg + 1):
+                v = v * x + p[..., k]
+        else:
+            fin = np.isfinite(x)
+            xx = np.where(fin, x, 0.0)
+            v = p[..., 0]
+            for k in range(1, deg + 1):
+                v = v * xx + p[..., k]
+            inf_sign = p[..., 0] * np.where(x < 0, (-1.0) ** deg, 1.0)
+            v = np.where(fin, v, inf_sign)
+        vals.append(v)
+    V = np.stack(vals, axis=-1)
+    s = np.sign(V)
+    # zeros are skipped in Sturm's count: carry the previous sign forward
+    out = np.zeros(s.shape[:-1], dtype=int)
+    prev = s[..., 0]
+    for k in range(1, s.shape[-1]):
+        cur = s[..., k]
+        change = (cur != 0) & (prev != 0) & (cur != prev)
+        out += change
+        prev = np.where(cur != 0, cur, prev)
+    return out
+
+
 def count_cusps(d3, d4, r2) -> np.ndarray:
     """Number of cusp points in the section ``(rho >= 0, z)``, vectorized.
+
+    Twice the number of real roots of the sextic :func:`cusp_sextic` in the
+    admissible intervals (``|cos theta2| < 1``, see
+    :func:`_admissible_bounds`), counted exactly by Sturm sequences; rows
+    whose Sturm chain is ill conditioned (parameters near a surface where the
+    count changes) fall back on the eigenvalues of the companion matrix.
 
     Parameters
     ----------
@@ -108,7 +194,6 @@ def count_cusps(d3, d4, r2) -> np.ndarray:
     Returns
     -------
     ndarray of int
-        Twice the number of admissible real roots of the sextic ``S``.
 
     Examples
     --------
@@ -117,8 +202,22 @@ def count_cusps(d3, d4, r2) -> np.ndarray:
     >>> count_cusps([2.0, 0.21], [1.5, 0.05], [1.0, 0.1]).tolist()
     [4, 0]
     """
-    *_, ok = _cusp_candidates(d3, d4, r2)
-    return 2 * ok.sum(axis=-1)
+    d3, d4, r2 = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (d3, d4, r2)))
+    shape = d3.shape
+    d3, d4, r2 = d3.ravel(), d4.ravel(), r2.ravel()
+    chain, ok = _sturm_chain(cusp_sextic(d3, d4, r2))
+    a2, a1, b2, b1 = _admissible_bounds(d3, d4, r2)
+    inf = np.full_like(d3, np.inf)
+    n = (
+        _variations(chain, -inf) - _variations(chain, a2)
+        + _variations(chain, a1) - _variations(chain, b2)
+        + _variations(chain, b1) - _variations(chain, inf)
+    )
+    out = 2 * n
+    if np.any(~ok):
+        *_, adm = _cusp_candidates(d3[~ok], d4[~ok], r2[~ok])
+        out[~ok] = 2 * adm.sum(axis=-1)
+    return out.reshape(shape)
 
 
 @dataclass(frozen=True)

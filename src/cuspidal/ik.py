@@ -282,32 +282,20 @@ def _pieces(m: Manipulator) -> list[_Piece]:
 
 def _cross(m: Manipulator, pieces: list[_Piece], level: np.ndarray) -> np.ndarray:
     """rho where each piece meets |z| = level (vectorized bisection)."""
+    if not pieces:
+        return np.empty(0)
     br = np.array([p.branch for p in pieces])
-    a = np.array([p.a for p in pieces])
-    b = np.array([p.b for p in pieces])
-    za = np.array([p.za for p in pieces])
+    lo = np.array([p.a for p in pieces])
+    hi = np.array([p.b for p in pieces])
     inc = np.array([p.zb >= p.za for p in pieces])
-    lo, hi = a.copy(), b.copy()
     lev = np.asarray(level, dtype=float)
-    for _ in range(60):
+    for _ in range(54):
         mid = 0.5 * (lo + hi)
-        zm = np.where(br == 0, _abs_z(m, mid, 0)[1], _abs_z(m, mid, 1)[1])
-        below = zm < lev
+        below = _abs_z(m, mid, br)[1] < lev
         go_right = below == inc
         lo = np.where(go_right, mid, lo)
         hi = np.where(go_right, hi, mid)
-    mid = 0.5 * (lo + hi)
-    rho = np.where(br == 0, _abs_z(m, mid, 0)[0], _abs_z(m, mid, 1)[0])
-    del za
-    return rho
-
-
-def _rho_at_end(m: Manipulator, p: _Piece, level: float, tol: float) -> float:
-    if abs(p.za - level) <= tol:
-        return float(_abs_z(m, p.a, p.branch)[0])
-    if abs(p.zb - level) <= tol:
-        return float(_abs_z(m, p.b, p.branch)[0])
-    return float(_cross(m, [p], np.array([level]))[0])
+    return _abs_z(m, 0.5 * (lo + hi), br)[0]
 
 
 class _UF:
@@ -398,13 +386,31 @@ def workspace_regions(m: Manipulator) -> Regions:
     # the unbounded region: top slab band and every last band
     for s in range(nsl):
         uf.union((nsl - 1, 0), (s, len(order[s])))
-    touches_axis = set()
+    # rho of every piece on every event line it touches: its end, or a crossing
+    etol = 1e-9 * max(1.0, zmax)
+    touch: list[tuple[int, list[int]]] = []
+    ends: dict[tuple[int, int], float] = {}
+    todo: list[tuple[int, int]] = []
     for s in range(nsl):
         ze = levels[s]
         below = order[s - 1] if s > 0 else []
+        touching = sorted(set(below) | set(order[s]))
+        touch.append((s, touching))
+        for i in touching:
+            p = pieces[i]
+            if abs(p.za - ze) <= etol:
+                ends[(s, i)] = float(_abs_z(m, p.a, p.branch)[0])
+            elif abs(p.zb - ze) <= etol:
+                ends[(s, i)] = float(_abs_z(m, p.b, p.branch)[0])
+            else:
+                todo.append((s, i))
+    crossed = _cross(m, [pieces[i] for _, i in todo], np.array([levels[s] for s, _ in todo]))
+    ends.update({key: float(r) for key, r in zip(todo, crossed)})
+    touches_axis = set()
+    for s, touching in touch:
+        below = order[s - 1] if s > 0 else []
         above = order[s]
-        touching = sorted(set(below) | set(above))
-        rho_at = {i: _rho_at_end(m, pieces[i], ze, 1e-9 * max(1.0, zmax)) for i in touching}
+        rho_at = {i: ends[(s, i)] for i in touching}
         pts = np.unique(np.round(np.array(list(rho_at.values())), 12)) if rho_at else np.empty(0)
         merged = []
         for v in pts:

@@ -1,0 +1,80 @@
+import json
+
+import numpy as np
+import pytest
+
+from cuspidal import Manipulator, classify
+from cuspidal.classify import DEGENERACY_TOL, degenerate_surface
+
+
+def test_figure1_manipulator():
+    c = classify(Manipulator(2, 1.5, 1))
+    assert (c.n_cusps, c.n_ik_max, c.generic, c.homotopy) == (4, 4, True, "2(1,0)")
+    assert c.region_counts == (0, 2, 4)
+    assert c.cuspidal and c.kind == "quaternary" and c.degenerate is None
+
+
+# Table 4 of the paper, each property established in the other test modules
+# by an independent route (mesh counts, direct cusp search, sign grids).  The
+# paper differs for (b) (it prints "binary": a small region has 4 solutions,
+# see test_ik.test_table4b_is_quaternary) and (c) (printed on d3 = d4).
+TABLE4 = {
+    #      d3,   d4,   r2     cusps ikmax generic merged-aspects homotopy
+    "a": ((0.21, 0.05, 0.1), 0, 2, True, 2, None),
+    "b": ((0.21, 0.25, 0.19), 0, 4, True, 4, "4(1,0)"),
+    "d": ((1.36, 0.75, 0.35), 4, 4, True, 2, "2(1,0)"),
+    "e": ((0.75, 0.85, 0.52), 2, 4, False, 4, None),
+    "f": ((1.11, 1.4, 0.13), 2, 4, False, 4, None),
+    "g": ((1.97, 0.1, 1.0), 0, 2, True, 2, None),
+    "h": ((1.97, 1.54, 1.0), 4, 4, True, 2, "2(1,0)"),
+}
+
+
+@pytest.mark.parametrize("key", sorted(TABLE4))
+def test_table4_examples(key):
+    p, cusps, ikmax, generic, merged, hom = TABLE4[key]
+    c = classify(Manipulator(*p))
+    assert c.n_cusps == cusps
+    assert c.n_ik_max == ikmax
+    assert c.generic is generic
+    assert c.n_aspects_merged == merged
+    assert c.homotopy == hom
+    assert c.degenerate is None
+    if not generic:
+        assert c.n_aspects == merged + 1  # the strict definition cuts a pinched band
+
+
+def test_table4c_lies_on_d3_equals_d4():
+    c = classify(Manipulator(0.21, 0.21, 0.2))
+    assert c.degenerate is not None and "d3 = d4" in c.degenerate
+    nearby = classify(Manipulator(0.21, 0.215, 0.2))
+    assert nearby.degenerate is None
+
+
+def test_degenerate_tolerance():
+    assert degenerate_surface(1.0, 1.0 + 0.1 * DEGENERACY_TOL, 0.5) is not None
+    assert degenerate_surface(1.0, 1.0 + 1e3 * DEGENERACY_TOL, 0.5) is None
+    # F1 line tangent to F2 (d3 < 1): (d4^2 - d3^2)(1 - d3)^2 = r2^2 d3^2
+    d3, r2 = 0.5, 0.3
+    d4 = float(np.sqrt(d3**2 + (r2 * d3 / (1 - d3)) ** 2))
+    assert "tangent" in degenerate_surface(d3, d4, r2)
+
+
+def test_classify_accepts_tuple_and_validates():
+    assert classify((2, 1.5, 1)) == classify(Manipulator(2, 1.5, 1))
+    with pytest.raises(ValueError, match="r2"):
+        classify((2, 1.5, -1))
+
+
+def test_json_and_text_outputs():
+    c = classify(Manipulator(2, 1.5, 1))
+    d = json.loads(c.to_json())
+    assert d["n_cusps"] == 4 and d["kind"] == "quaternary" and d["region_counts"] == [0, 2, 4]
+    text = str(c)
+    assert "cuspidal      yes (4 cusp points)" in text
+    assert "homotopy      2(1,0)" in text
+
+
+def test_classification_is_deterministic():
+    p = (1.11, 1.4, 0.13)
+    assert classify(p) == classify(p)
