@@ -1,0 +1,148 @@
+"""Tests of cuspidal.symbolic: the derivations of Section 3 of the paper."""
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+import sympy as sp
+from numpy.testing import assert_allclose
+
+from cuspidal import kinematics, paths, symbolic
+from cuspidal.symbolic import SYM
+
+S = SYM
+PARAMS = (S.d3, S.d4, S.r2)
+
+
+def _paper():
+    with open(paths.data_file("paper_formulas.json"), encoding="utf-8") as fh:
+        return json.load(fh)
+
+
+def _ns():
+    names = {n: getattr(S, n) for n in ("theta1", "theta2", "theta3", "d3", "d4", "r2", "t", "R", "Z", "x", "y", "z")}
+    names["L"] = sp.Symbol("L")
+    return names
+
+
+def test_fk_matches_numeric_mdh_product():
+    rng = np.random.default_rng(20030101)
+    f = sp.lambdify((S.theta1, S.theta2, S.theta3, *PARAMS), list(symbolic.forward_kinematics()), "numpy")
+    for _ in range(20):
+        th = rng.uniform(-np.pi, np.pi, 3)
+        d3, d4, r2 = rng.uniform(0.1, 3.0, 3)
+        T = (
+            kinematics.mdh_transform(0.0, 0.0, th[0], 0.0)
+            @ kinematics.mdh_transform(-np.pi / 2, 1.0, th[1], r2)
+            @ kinematics.mdh_transform(np.pi / 2, d3, th[2], 0.0)
+        )
+        p = T @ np.array([d4, 0.0, 0.0, 1.0])
+        assert_allclose(f(*th, d3, d4, r2), p[:3], atol=1e-12)
+
+
+def test_fk_equals_printed_eq2():
+    printed = _paper()["eq2"]
+    fk = symbolic.forward_kinematics()
+    for i, k in enumerate("xyz"):
+        assert sp.simplify(fk[i] - sp.sympify(printed[k], locals=_ns())) == 0
+
+
+def test_det_jacobian_factorisation_and_numeric():
+    rng = np.random.default_rng(7)
+    det = symbolic.det_jacobian()
+    expected = S.d4 * (S.d3 + S.d4 * sp.cos(S.theta3)) * (
+        sp.sin(S.theta3) + sp.cos(S.theta2) * (S.d3 * sp.sin(S.theta3) - S.r2 * sp.cos(S.theta3))
+    )
+    assert sp.expand(det - expected) == 0
+    f = sp.lambdify((S.theta2, S.theta3, *PARAMS), det, "numpy")
+    for _ in range(10):
+        th = rng.uniform(-np.pi, np.pi, 3)
+        d3, d4, r2 = rng.uniform(0.1, 3.0, 3)
+        m = kinematics.Manipulator(d3, d4, r2)
+        assert_allclose(f(th[1], th[2], d3, d4, r2), np.linalg.det(m.jacobian(th)), atol=1e-10)
+
+
+def test_ik_relation_vanishes_on_fk():
+    rng = np.random.default_rng(11)
+    rel = sp.lambdify((S.c3, S.s3, S.R, S.Z, *PARAMS), symbolic.ik_relation(), "numpy")
+    for _ in range(20):
+        th = rng.uniform(-np.pi, np.pi, 3)
+        d3, d4, r2 = rng.uniform(0.1, 3.0, 3)
+        p = kinematics.Manipulator(d3, d4, r2).fk(th)
+        R, Z = float(p @ p), float(p[2] ** 2)
+        assert abs(rel(np.cos(th[2]), np.sin(th[2]), R, Z, d3, d4, r2)) < 1e-9 * (1 + R * R)
+
+
+def test_m_coefficients_against_print():
+    pap = _paper()
+    ns = _ns()
+    R, L = S.R, S.L
+    derived = symbolic.ik_m_coefficients()
+    printed = {k: sp.sympify(v, locals=ns).subs(ns["L"], L) for k, v in pap["eq3_m"].items()}
+    # printed m0 is written with -x^2 - y^2 = -(R - Z)
+    printed["m0"] = printed["m0"].subs(S.x**2, R - S.Z - S.y**2)
+    same = {k: sp.expand(derived[k] - printed[k]) == 0 for k in derived}
+    assert same == {"m0": True, "m1": True, "m2": True, "m3": False, "m4": True, "m5": True}
+    assert sp.expand(derived["m3"] - 2 * S.r2 * S.d3 * S.d4**2) == 0
+
+
+def test_quartic_against_print_and_kinematics():
+    pap = _paper()
+    m = symbolic.ik_m_coefficients()
+    P, coeffs = symbolic.quartic()
+    msyms = {k: sp.Symbol(k) for k in m}
+    for k, v in pap["eq4_coefficients"].items():
+        printed = sp.sympify(v, locals=msyms).subs({msyms[n]: m[n] for n in m})
+        assert sp.expand(printed - coeffs[k]) == 0
+    # numerically equal to the library's quartic coefficients
+    rng = np.random.default_rng(3)
+    f = sp.lambdify((S.R, S.Z, *PARAMS), [coeffs[k] for k in "abcde"], "numpy")
+    for _ in range(10):
+        d3, d4, r2 = rng.uniform(0.1, 3.0, 3)
+        R, Z = rng.uniform(0, 10), rng.uniform(0, 3)
+        assert_allclose(f(R, Z, d3, d4, r2), kinematics.Manipulator(d3, d4, r2).quartic_coefficients(R, Z), rtol=1e-12, atol=1e-12)
+
+
+def test_cusp_sextic_equals_lead_formula():
+    d3, d4, r2, t = S.d3, S.d4, S.r2, S.t
+    expected = (
+        r2 * (d4 * (r2**2 + 1) - d3) * t**6 + 6 * d3 * d4 * r2**2 * t**5
+        + (12 * d3**2 * d4 * r2 - 3 * d3 * r2 - 3 * d4 * r2**3 - 3 * d4 * r2) * t**4
+        + (8 * d3**3 * d4 - 12 * d3 * d4 * r2**2 - 8 * d3 * d4) * t**3
+        + (-12 * d3**2 * d4 * r2 - 3 * d3 * r2 + 3 * d4 * r2**3 + 3 * d4 * r2) * t**2
+        + 6 * d3 * d4 * r2**2 * t - (d3 * r2 + d4 * r2**3 + d4 * r2)
+    )
+    assert sp.expand(symbolic.cusp_sextic().as_expr() - expected) == 0
+
+
+def test_sextic_root_is_a_triple_root_of_P():
+    """Independent route: at a real root t0 of S, R from E1 = 0 and Z from
+    P = 0 make t0 a triple root of the quartic (discriminant of P vanishes,
+    P, P', P'' vanish)."""
+    vals = {S.d3: sp.Integer(2), S.d4: sp.Rational(3, 2), S.r2: sp.Integer(1)}
+    Sx = sp.Poly(symbolic.cusp_sextic().as_expr().subs(vals), S.t)
+    P = symbolic.quartic()[0].as_expr().subs(vals)
+    t0 = [r for r in Sx.real_roots()][0]
+    t0 = sp.Float(sp.N(t0, 60), 60)
+    E1 = sp.expand((1 + S.t**2) * sp.diff(P, S.t) - 4 * S.t * P).subs(S.t, t0)
+    E1 = sp.expand(E1)
+    R0 = -E1.subs(S.R, 0) / E1.coeff(S.R)
+    Pz = sp.expand(P.subs({S.t: t0, S.R: R0}))
+    Z0 = -Pz.subs(S.Z, 0) / Pz.coeff(S.Z)
+    P0 = P.subs({S.R: R0, S.Z: Z0})
+    for k in range(3):
+        assert abs(sp.N(sp.diff(P0, S.t, k).subs(S.t, t0), 40)) < 1e-30
+    assert abs(sp.N(sp.diff(P0, S.t, 3).subs(S.t, t0), 40)) > 1e-6
+    disc = sp.discriminant(sp.Poly(sp.expand(P0), S.t))
+    assert abs(sp.N(disc, 40)) < 1e-25
+
+
+def test_critical_curve_R_Z():
+    rz = symbolic.critical_curve_R_Z()
+    Sx = symbolic.cusp_sextic().as_expr()
+    dR = sp.factor(sp.diff(rz["R"], S.t))
+    assert sp.cancel(dR / Sx).free_symbols.isdisjoint({S.t}) is False
+    assert sp.rem(sp.numer(sp.together(dR)), Sx, S.t) == 0
+    assert sp.rem(sp.numer(sp.together(sp.diff(rz["Z"], S.t))), Sx, S.t) == 0
+    assert sp.expand(sp.cancel(rz["R"] - rz["Z"] - rz["rho2"])) == 0
