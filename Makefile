@@ -23,13 +23,14 @@ SANITIZE := book/sanitize.cfg
 BUILD   := _build
 INDEX   := $(BUILD)/html/index.html
 
-.PHONY: help venv vendor book test unit nbval notebooks lock browser clean
+.PHONY: help venv vendor book test unit nbval notebooks lock browser bench clean
 
 help:
 	@echo "make book       build the HTML book (every notebook executed) -> $(INDEX)"
 	@echo "make test       unit tests (tests/) and nbval over book/*.ipynb"
 	@echo "make notebooks  re-execute book/*.ipynb in place (commit the outputs)"
 	@echo "make browser    headless-chromium check of the built book (after make book)"
+	@echo "make bench      time the library's hot paths (classify, count_cusps)"
 	@echo "make lock       recompile requirements.txt from pyproject.toml"
 	@echo "make clean      remove build products (keeps .venv)"
 
@@ -89,6 +90,9 @@ nbval: $(STAMP)
 
 browser: $(STAMP)
 	$(call pytest,-m browser -o addopts= tests/test_browser.py)
+
+bench: $(STAMP)
+	$(PY) benchmarks/bench_library.py
 
 # --- notebooks executed in place -------------------------------------------
 notebooks: $(STAMP)
