@@ -60,6 +60,24 @@ def test_degenerate_tolerance():
     assert "tangent" in degenerate_surface(d3, d4, r2)
 
 
+def test_surfaces_are_the_cads_polynomials():
+    """The numeric surfaces of classify() are the CAD's, derived by elimination."""
+    import sympy as sp
+
+    from cuspidal import cad
+    from cuspidal.classify import SURFACES
+
+    syms = sp.symbols("d3 d4 r2", positive=True)
+    ours = {name.split(" ")[0].split(":")[0]: f(*syms) for name, f in SURFACES.items()}
+    theirs = {**cad.cad().level3, **cad.other_surfaces()}
+    sub = dict(zip(sp.symbols("d3 d4 r2", positive=True), syms))
+    for name in ("disc_S", "A_zero", "cusp_on_z0_minus", "cusp_on_z0_plus"):
+        a = sp.Poly(sp.expand(ours[name]), *syms)
+        b = sp.Poly(sp.expand(sp.sympify(theirs[name]).subs(sub)), *syms)
+        ratio = sp.cancel(a.as_expr() / b.as_expr())
+        assert ratio.is_number and ratio != 0, name
+
+
 def test_classify_accepts_tuple_and_validates():
     assert classify((2, 1.5, 1)) == classify(Manipulator(2, 1.5, 1))
     with pytest.raises(ValueError, match="r2"):

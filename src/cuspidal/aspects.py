@@ -20,8 +20,14 @@ Two counts are returned:
     closure of ``{det J > 0}`` and ``{det J < 0}`` glued at crossings, which
     is what a sign plot of ``det J`` shows.
 
-The paper gives 4 aspects for every non-generic cell and 2 or 4 for generic
-ones; the Analysis chapter compares both counts with its tables.
+Which one the paper uses: it gives 4 aspects for every non-generic cell.  A
+non-generic manipulator of this family has an F1 line crossing an F2 curve at
+two points ``theta2 = +-phi``; the band between them is pinched twice, into
+two lens-shaped regions, so the definition gives 5 aspects and the merged
+count 4 (e.g. Table 4 (e), ``d3 = 0.75, d4 = 0.85, r2 = 0.52``).  The paper's
+4 is therefore the merged count: regions of one sign of ``det J`` that touch
+at a crossing point were taken as one aspect, as a sign plot suggests.  The
+Analysis chapter compares both counts with its tables.
 """
 from __future__ import annotations
 

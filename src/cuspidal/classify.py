@@ -12,7 +12,14 @@ from .ik import workspace_regions
 from .kinematics import Manipulator
 from .singularities import homotopy_class, is_generic, singular_curves
 
-__all__ = ["Classification", "classify", "degenerate_surface", "DEGENERACY_TOL"]
+__all__ = [
+    "Classification",
+    "classify",
+    "degenerate_surface",
+    "surface_distances",
+    "SURFACES",
+    "DEGENERACY_TOL",
+]
 
 #: A manipulator whose normalised distance ``|p| / |grad p|`` to a separating
 #: surface ``p = 0`` is below this value is reported as degenerate.
@@ -103,60 +110,71 @@ class Classification:
         return "\n".join(lines)
 
 
-def _surfaces():
-    """Separating surfaces ``name -> f(d3, d4, r2)`` with their gradients."""
+def _disc_s(d3, d4, r2):
+    """The factor of the discriminant of the cusp sextic where two cusps merge."""
+    return (
+        d3**6 * d4**2 - d3**4 * d4**4 + 3 * d3**4 * d4**2 * r2**2 - 2 * d3**4 * d4**2
+        - 2 * d3**2 * d4**4 * r2**2 + 2 * d3**2 * d4**4 + 3 * d3**2 * d4**2 * r2**4
+        + d3**2 * d4**2 - d3**2 * r2**2 - d4**4 * r2**4 - 2 * d4**4 * r2**2 - d4**4
+        + d4**2 * r2**6 + 2 * d4**2 * r2**4 + d4**2 * r2**2
+    )
 
-    def d3_eq_d4(d3, d4, r2):
-        return d3 - d4, np.array([1.0, -1.0, 0.0])
 
-    def tangent(sign):
-        def f(d3, d4, r2):
-            s = 1.0 + sign * d3
-            val = (d4 * d4 - d3 * d3) * s * s - r2 * r2 * d3 * d3
-            g = np.array(
-                [
-                    -2 * d3 * s * s + (d4 * d4 - d3 * d3) * 2 * s * sign - 2 * r2 * r2 * d3,
-                    2 * d4 * s * s,
-                    -2 * r2 * d3 * d3,
-                ]
-            )
-            return (val if d4 > d3 else np.inf), g
+#: Separating surfaces ``p(d3, d4, r2) = 0`` where a property of the
+#: classification changes.  The first four are those of the CAD of parameter
+#: space (:mod:`cuspidal.cad`, which derives them by elimination; a test checks
+#: that these expressions are the same polynomials).  ``d3 = d4`` is where the
+#: singular lines ``d3 + d4 cos theta3 = 0`` appear (aspects, genericity).  The
+#: two tangency surfaces are at once where the F1 lines touch the F2 curves
+#: (genericity) and where a cusp reaches ``z = 0``.
+SURFACES = {
+    "disc_S (two cusps merge)": _disc_s,
+    "A_zero: d3^2 - d4^2 + r2^2 = 0 (a cusp meets a singular line's image)": lambda d3, d4, r2: (
+        d3**2 - d4**2 + r2**2
+    ),
+    "cusp_on_z0_minus: F1 line tangent to F2 at theta2 = pi": lambda d3, d4, r2: (
+        (d4**2 - d3**2) * (1 - d3) ** 2 - r2**2 * d3**2
+    ),
+    "cusp_on_z0_plus: F1 line tangent to F2 at theta2 = 0": lambda d3, d4, r2: (
+        (d4**2 - d3**2) * (1 + d3) ** 2 - r2**2 * d3**2
+    ),
+    "d3 = d4 (the F1 lines appear)": lambda d3, d4, r2: d3 - d4,
+}
 
-        return f
 
-    return {
-        "d3 = d4 (the F1 lines appear)": d3_eq_d4,
-        "F1 line tangent to F2 at theta2 = pi": tangent(-1.0),
-        "F1 line tangent to F2 at theta2 = 0": tangent(+1.0),
-    }
+def surface_distances(d3: float, d4: float, r2: float) -> dict[str, float]:
+    """Normalised distances ``|p| / |grad p|`` to each of :data:`SURFACES`.
+
+    A first-order estimate of the Euclidean distance in ``(d3, d4, r2)``;
+    the gradient is taken by central differences.
+    """
+    x = np.array([d3, d4, r2], dtype=float)
+    out = {}
+    for name, f in SURFACES.items():
+        v = f(*x)
+        h = 1e-6 * max(1.0, float(np.abs(x).max()))
+        g = np.array([(f(*(x + h * e)) - f(*(x - h * e))) / (2 * h) for e in np.eye(3)])
+        gn = float(np.linalg.norm(g))
+        out[name] = abs(v) / gn if gn > 0 else (0.0 if v == 0 else np.inf)
+    return out
 
 
 def degenerate_surface(d3: float, d4: float, r2: float, tol: float = DEGENERACY_TOL):
     """Name of the separating surface through ``(d3, d4, r2)``, or None.
 
-    The surfaces checked are those where the aspects or the genericity
-    change (``d3 = d4`` and the tangencies of the ``F1`` lines with the
-    ``F2`` curves) and, when :mod:`cuspidal.cad` provides them, the surfaces
-    of the CAD of parameter space.  The test is ``|p| / |grad p| < tol``.
-    """
-    cands = dict(_surfaces())
-    try:  # the CAD's surfaces, if that module is available
-        from . import cad  # noqa: PLC0415
+    The manipulator is degenerate when its normalised distance to one of
+    :data:`SURFACES` is below ``tol`` (default :data:`DEGENERACY_TOL`).
 
-        dist = getattr(cad, "surface_distances", None)
-        if dist is not None:
-            for name, dval in dist(d3, d4, r2).items():
-                if dval < tol:
-                    return name
-    except ImportError:
-        pass
-    for name, f in cands.items():
-        val, g = f(d3, d4, r2)
-        if not np.isfinite(val):
-            continue
-        if abs(val) / max(np.linalg.norm(g), 1e-300) < tol:
-            return name
-    return None
+    Examples
+    --------
+    Table 4 (c) of the paper is printed with ``d3 = d4 = 0.21``:
+
+    >>> degenerate_surface(0.21, 0.21, 0.2)
+    'd3 = d4 (the F1 lines appear)'
+    """
+    dist = surface_distances(d3, d4, r2)
+    name = min(dist, key=dist.get)
+    return name if dist[name] < tol else None
 
 
 def classify(m: Manipulator | tuple) -> Classification:

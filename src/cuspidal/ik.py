@@ -87,8 +87,8 @@ def ik(m: Manipulator, point) -> np.ndarray:
     --------
     >>> from cuspidal import Manipulator
     >>> m = Manipulator(2, 1.5, 1)
-    >>> sols = ik(m, m.fk([0.1, 0.2, 0.3]))
-    >>> len(sols), bool(np.allclose(m.fk(sols), m.fk([0.1, 0.2, 0.3])))
+    >>> sols = ik(m, [2.0, 0.0, 0.5])      # in the region with four solutions
+    >>> len(sols), bool(np.allclose(m.fk(sols), [2.0, 0.0, 0.5]))
     (4, True)
     """
     p = _validate_point(point)

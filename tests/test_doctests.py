@@ -1,0 +1,22 @@
+"""The worked examples in the library's docstrings are run as tests."""
+import doctest
+import importlib
+
+import pytest
+
+MODULES = [
+    "cuspidal.kinematics",
+    "cuspidal.singularities",
+    "cuspidal.cusps",
+    "cuspidal.ik",
+    "cuspidal.aspects",
+    "cuspidal.classify",
+]
+
+
+@pytest.mark.parametrize("name", MODULES)
+def test_docstring_examples(name):
+    mod = importlib.import_module(name)
+    res = doctest.testmod(mod, optionflags=doctest.NORMALIZE_WHITESPACE)
+    assert res.attempted > 0, f"{name} has no examples"
+    assert res.failed == 0
