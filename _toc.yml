@@ -5,3 +5,5 @@
 # chapter yet the `chapters:` key must be absent: JB rejects an empty list.
 format: jb-book
 root: book/01_introduction
+chapters:
+  - file: book/03_problem_formulation
