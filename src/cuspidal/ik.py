@@ -315,6 +315,76 @@ class _UF:
             self.parent[rb] = ra
 
 
+def _slabs(m: Manipulator, pieces: list[_Piece], lv: list[float]):
+    """Slabs between consecutive levels, their pieces ordered by rho.
+
+    Returns ``levels, slab_pieces, mids, band_rho, order, swaps`` where
+    ``swaps`` lists the levels of crossings found inside a slab (pieces whose
+    order differs between a quarter and three quarters of the slab's height):
+    empty when the levels are complete.  The order is compared at 2%, 25%,
+    75% and 98% of the slab's height with the order at its middle.
+    """
+    lv = np.unique(np.array(lv))
+    zmax = lv[-1]
+    tol = 1e-12 * max(1.0, zmax)
+    keep = [lv[0]]
+    for v in lv[1:]:
+        if v - keep[-1] > tol:
+            keep.append(v)
+    levels = np.array(keep)
+    nsl = len(levels)
+    slab_pieces: list[list[int]] = []
+    mids, fracs = [], (0.5, 0.02, 0.25, 0.75, 0.98)
+    for s in range(nsl):
+        lo = levels[s]
+        hi = levels[s + 1] if s + 1 < nsl else np.inf
+        idx = [i for i, p in enumerate(pieces) if p.zlo <= lo + tol and p.zhi >= hi - tol]
+        slab_pieces.append(idx)
+        mids.append([lo + f * (hi - lo) for f in fracs] if np.isfinite(hi) else [lo + 1.0] * 5)
+    all_p, all_l = [], []
+    for s, idx in enumerate(slab_pieces):
+        for f in range(len(fracs)):
+            for i in idx:
+                all_p.append(i)
+                all_l.append(mids[s][f])
+    rho_all = _cross(m, [pieces[i] for i in all_p], np.array(all_l))
+    band_rho: list[np.ndarray] = []
+    order: list[list[int]] = []
+    swaps: list[float] = []
+    pos = 0
+    for s, idx in enumerate(slab_pieces):
+        r3 = rho_all[pos : pos + len(fracs) * len(idx)].reshape(len(fracs), len(idx))
+        pos += len(fracs) * len(idx)
+        o = np.argsort(r3[0])
+        band_rho.append(r3[0][o])
+        order.append([idx[j] for j in o])
+        for f in range(1, len(fracs)):
+            if not np.array_equal(np.argsort(r3[f]), o):
+                z_a, z_b = sorted((mids[s][f], mids[s][0]))
+                swaps += _swap_levels(m, [pieces[i] for i in idx], z_a, z_b)
+    return levels, slab_pieces, [mm[0] for mm in mids], band_rho, order, swaps
+
+
+def _swap_levels(m: Manipulator, ps: list[_Piece], z_a: float, z_b: float) -> list[float]:
+    """Levels in ``(z_a, z_b)`` where two of the pieces ``ps`` cross."""
+    ra = _cross(m, ps, np.full(len(ps), z_a))
+    rb = _cross(m, ps, np.full(len(ps), z_b))
+    out = []
+    for i in range(len(ps)):
+        for j in range(i + 1, len(ps)):
+            if (ra[i] - ra[j]) * (rb[i] - rb[j]) < 0:
+                lo, hi = z_a, z_b
+                for _ in range(50):
+                    mid = 0.5 * (lo + hi)
+                    rm = _cross(m, [ps[i], ps[j]], np.array([mid, mid]))
+                    if (rm[0] - rm[1]) * (ra[i] - ra[j]) > 0:
+                        lo = mid
+                    else:
+                        hi = mid
+                out.append(0.5 * (lo + hi))
+    return out
+
+
 def workspace_regions(m: Manipulator) -> Regions:
     """Regions of the section with their numbers of IK solutions.
 
@@ -334,40 +404,18 @@ def workspace_regions(m: Manipulator) -> Regions:
     lv = [0.0] + [p.za for p in pieces] + [p.zb for p in pieces]
     nodes = node_points(m)
     lv += [abs(float(z)) for z in nodes.z]
-    lv = np.unique(np.array(lv))
-    zmax = lv[-1]
-    tol = 1e-12 * max(1.0, zmax)
-    keep = [lv[0]]
-    for v in lv[1:]:
-        if v - keep[-1] > tol:
-            keep.append(v)
-    levels = np.array(keep)
-    # slabs: (levels[s], levels[s+1]) for s < n-1, and the top slab (zmax, inf)
+    extra: list[float] = []
+    for _ in range(8):
+        levels, slab_pieces, mids, band_rho, order, swaps = _slabs(m, pieces, lv + extra)
+        if not swaps:
+            break
+        # safety net: two pieces changed order inside a slab, so a crossing
+        # was not among the levels; find its level and sweep again
+        extra += swaps
+    else:  # pragma: no cover - would mean the crossing levels cannot be found
+        raise RuntimeError(f"the critical curves of {m} could not be ordered")
     nsl = len(levels)
-    slab_pieces: list[list[int]] = []
-    mids = []
-    for s in range(nsl):
-        lo = levels[s]
-        hi = levels[s + 1] if s + 1 < nsl else np.inf
-        idx = [i for i, p in enumerate(pieces) if p.zlo <= lo + tol and p.zhi >= hi - tol]
-        slab_pieces.append(idx)
-        mids.append(0.5 * (lo + hi) if np.isfinite(hi) else lo + 1.0)
-    # crossings at mid levels, ordered
-    band_rho: list[np.ndarray] = []
-    order: list[list[int]] = []
-    all_p, all_l = [], []
-    for s, idx in enumerate(slab_pieces):
-        for i in idx:
-            all_p.append(i)
-            all_l.append(mids[s])
-    rho_all = _cross(m, [pieces[i] for i in all_p], np.array(all_l)) if all_p else np.empty(0)
-    pos = 0
-    for s, idx in enumerate(slab_pieces):
-        r = rho_all[pos : pos + len(idx)]
-        pos += len(idx)
-        o = np.argsort(r)
-        band_rho.append(r[o])
-        order.append([idx[j] for j in o])
+    zmax = levels[-1]
     # sample every band
     samples, owners = [], []
     for s in range(nsl):
