@@ -47,7 +47,7 @@ def curve_self_intersections(curves) -> int:
     P0 = np.array([s[2] for s in segs])
     P1 = np.array([s[3] for s in segs])
     K = np.array([s[0] for s in segs])
-    I = np.array([s[1] for s in segs])
+    idx = np.array([s[1] for s in segs])
     n = len(segs)
     count = 0
     for s in range(n):
@@ -61,6 +61,6 @@ def curve_self_intersections(curves) -> int:
         hit = (t > 0) & (t < 1) & (u > 0) & (u < 1) & (den != 0)
         same = K[s + 1 :] == K[s]
         npts = len(curves[K[s]]) - 1
-        adj = same & ((np.abs(I[s + 1 :] - I[s]) <= 1) | (np.abs(I[s + 1 :] - I[s]) >= npts - 1))
+        adj = same & ((np.abs(idx[s + 1 :] - idx[s]) <= 1) | (np.abs(idx[s + 1 :] - idx[s]) >= npts - 1))
         count += int(np.sum(hit & ~adj))
     return count

@@ -32,7 +32,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .kinematics import Manipulator, fk, quartic_coefficients, quartic_m
+from .kinematics import Manipulator, fk, quartic_coefficients
 
 __all__ = [
     "cusp_sextic",
@@ -313,8 +313,7 @@ def node_points(m: Manipulator, tol: float = 1e-9) -> CuspPoints:
     for R in (d4 * d4 + root, d4 * d4 - root):
         if R <= 0.0:
             continue
-        m0_of_R = quartic_m(m, R, 0.0)[0]  # m0 with Z = 0; m0 = m0_of_R + Z
-        co0 = quartic_coefficients(m, R, 0.0)
+        co0 = quartic_coefficients(m, R, 0.0)  # a, c, e grow with Z: a0 + Z, c0 + 2Z, e0 + Z
         a0, b, c0, dd, e0 = co0
         den = b * b - dd * dd
         if den == 0.0:
@@ -348,7 +347,6 @@ def node_points(m: Manipulator, tol: float = 1e-9) -> CuspPoints:
                 pair.append((0.0, th2, th3))
             pts.append((np.sqrt(R - Z), zs))
             ths.append(pair)
-        _ = m0_of_R
     P = np.array(pts, dtype=float).reshape(-1, 2)
     T = np.array(ths, dtype=float).reshape(-1, 2, 3)
     order = np.lexsort((P[:, 0], P[:, 1])) if len(P) else np.empty(0, int)

@@ -225,8 +225,14 @@ class Regions:
 
 @dataclass
 class _Piece:
+    """A piece of an F2 branch's upper-half image on which ``|z|`` is monotone.
+
+    ``theta2`` runs from ``a`` to ``b`` (``0 <= a < b <= pi``), ``|z|`` from
+    ``za`` to ``zb``.
+    """
+
     branch: int
-    a: float  # theta2 at the lower-|z| end... (any order)
+    a: float
     b: float
     za: float
     zb: float
@@ -498,5 +504,5 @@ def workspace_regions(m: Manipulator) -> Regions:
                 symmetric=root in axis_roots,
             )
         )
-    regions.sort(key=lambda r: (not r.bounded is False, r.n_ik, r.sample))
+    regions.sort(key=lambda r: (r.bounded, r.n_ik, r.sample))  # the outside first
     return Regions(tuple(regions), levels)
