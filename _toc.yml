@@ -7,3 +7,4 @@ format: jb-book
 root: book/01_introduction
 chapters:
   - file: book/03_problem_formulation
+  - file: book/05_examples

@@ -142,10 +142,16 @@ def write_table4(rows: list[dict] | None = None):
 
 
 def printed_table4() -> list[dict]:
-    """The paper's Table 4 as printed (``data/table4_points.csv``), for comparison."""
+    """The paper's Table 4 as printed (``data/table4_points.csv``), for comparison.
+
+    The cell is given as ``'(i,j,k)'`` in the key ``cell`` (built from the
+    columns ``i, j, k`` when the file has those).
+    """
     with paths.data_file("table4_points.csv").open(newline="") as fh:
         rows = list(csv.DictReader(fh))
     for r in rows:
+        if "cell" not in r:
+            r["cell"] = f"({r['i']},{r['j']},{r['k']})"
         for k in ("d3", "r2", "d4"):
             r[k] = float(r[k])
         r["n_aspects"] = int(r["n_aspects"])

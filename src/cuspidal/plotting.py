@@ -74,11 +74,14 @@ def save_figure(fig, name: str, formats=paths.FIGURE_FORMATS) -> dict[str, Path]
 # Joint-space square and workspace section of one manipulator (paper, Figure 5),
 # shared by the chapters on the preliminaries and on the examples.
 
+import functools  # noqa: E402
+
 import numpy as np  # noqa: E402
 from scipy import ndimage  # noqa: E402
 
 _PI_TICKS = np.pi * np.array([-1.0, -0.5, 0.0, 0.5, 1.0])
-_PI_LABELS = [r"$-\pi$", r"$-\pi/2$", r"$0$", r"$\pi/2$", r"$\pi$"]
+# plain Unicode rather than mathtext: the same glyphs, parsed much faster
+_PI_LABELS = ["\u2212\u03c0", "\u2212\u03c0/2", "0", "\u03c0/2", "\u03c0"]
 #: Colours of the two F2 curves (joint space) and of their images (section).
 F2_COLOURS = ("C0", "C1")
 #: Colour of the F1 lines and of the section points they map to.
@@ -97,6 +100,18 @@ F1_POINT_STYLE = dict(marker="D", color=F1_COLOUR, markeredgecolor="k",
 ASPECT_LABEL_GID = "aspect-label"
 #: ``gid`` of the region-label texts drawn by :func:`plot_section`.
 REGION_LABEL_GID = "region-label"
+
+
+@functools.lru_cache(maxsize=32)
+def _computed(m, what: str):
+    """``what(m)`` for the library results drawn here, computed once per manipulator."""
+    from .cusps import cusp_points, node_points
+    from .ik import workspace_regions
+    from .singularities import critical_curves
+
+    fn = {"regions": workspace_regions, "cusps": cusp_points,
+          "nodes": node_points, "curves": critical_curves}[what]
+    return fn(m)
 
 
 def _get_ax(ax):
@@ -169,7 +184,7 @@ def aspect_grid(m, n: int = 401) -> tuple[np.ndarray, np.ndarray]:
 
 
 def plot_joint_space(m, ax=None, *, shade_aspects=True, mark_crossings=True,
-                     mark_cusps=True, legend=True, n_grid=401):
+                     mark_cusps=True, legend=True, label_aspects=True, n_grid=401):
     """Draw the singular curves of ``m`` in the square ``(theta2, theta3)``.
 
     The torus ``(theta2, theta3)`` is cut along its generators (paper,
@@ -187,7 +202,7 @@ def plot_joint_space(m, ax=None, *, shade_aspects=True, mark_crossings=True,
     m : Manipulator
     ax : matplotlib Axes, optional
         Created when omitted.
-    shade_aspects, mark_crossings, mark_cusps, legend : bool
+    shade_aspects, mark_crossings, mark_cusps, legend, label_aspects : bool
         Switch each layer on or off.
     n_grid : int
         Grid size of the aspect background.
@@ -199,7 +214,6 @@ def plot_joint_space(m, ax=None, *, shade_aspects=True, mark_crossings=True,
     from matplotlib.colors import ListedColormap
     from matplotlib.lines import Line2D
 
-    from .cusps import cusp_points
     from .singularities import crossing_points, singular_curves, wrap
 
     ax = _get_ax(ax)
@@ -209,20 +223,26 @@ def plot_joint_space(m, ax=None, *, shade_aspects=True, mark_crossings=True,
         values = np.unique(labels)
         # one light colour per aspect, numbered A1, A2, ... from left to right
         centre = {}
+        step = max(1, len(t) // 150)           # label placement needs no fine grid
+        tc = t[::step]
         for v in values:
-            mask = labels == v
+            mask = labels[::step, ::step] == v
+            if not mask.any():
+                mask = labels == v
+                tc = t
             # periodic: the distance to the border of the aspect on the torus
             depth = ndimage.distance_transform_edt(np.tile(mask, (3, 3)))
-            depth = depth[len(t):2 * len(t), len(t):2 * len(t)]
+            depth = depth[len(tc):2 * len(tc), len(tc):2 * len(tc)]
             # keep the label off the sides of the square where possible
-            inner_x = np.broadcast_to(np.abs(t)[None, :] <= 0.8 * np.pi, mask.shape)
-            inner = inner_x & (np.abs(t)[:, None] <= 0.9 * np.pi)
+            inner_x = np.broadcast_to(np.abs(tc)[None, :] <= 0.8 * np.pi, mask.shape)
+            inner = inner_x & (np.abs(tc)[:, None] <= 0.9 * np.pi)
             for keep in (inner, inner_x):
                 if np.any(mask & keep):
                     depth = np.where(keep, depth, 0.0)
                     break
             i, j = np.unravel_index(np.argmax(depth), mask.shape)
-            centre[v] = (t[j], t[i])
+            centre[v] = (tc[j], tc[i])
+            tc = t[::step]
         order = sorted(values, key=lambda v: (round(centre[v][0], 1), centre[v][1]))
         index = np.zeros(labels.max() + 1, dtype=int)
         for k, v in enumerate(order):
@@ -231,7 +251,7 @@ def plot_joint_space(m, ax=None, *, shade_aspects=True, mark_crossings=True,
         ax.imshow(index[labels], origin="lower", extent=(-np.pi, np.pi, -np.pi, np.pi),
                   cmap=ListedColormap(colours), vmin=-0.5, vmax=len(order) - 0.5,
                   interpolation="nearest", aspect="auto", zorder=0)
-        for k, v in enumerate(order):
+        for k, v in enumerate(order if label_aspects else []):
             x, y = centre[v]
             sign = "+" if m.det_jacobian(x, y) > 0 else "\u2212"
             ax.text(x, float(np.clip(y, -0.93 * np.pi, 0.93 * np.pi)), f"A{k + 1} ({sign})", ha="center", va="center", fontsize=9,
@@ -241,10 +261,10 @@ def plot_joint_space(m, ax=None, *, shade_aspects=True, mark_crossings=True,
     for curve in singular_curves(m):
         if curve.factor == "F1":
             style = dict(color=F1_COLOUR, linestyle="--", linewidth=1.8)
-            label = r"$F_1 = 0$"
+            label = "F\u2081 = 0"
         else:
             style = dict(color=F2_COLOURS[curve.branch % 2], linestyle="-", linewidth=1.8)
-            label = rf"$F_2 = 0$ (branch {curve.branch})"
+            label = f"F\u2082 = 0 (branch {curve.branch})"
         for seg in curve.segments():
             ax.plot(seg[:, 0], seg[:, 1], zorder=3, **style)
         if label not in seen:
@@ -260,7 +280,7 @@ def plot_joint_space(m, ax=None, *, shade_aspects=True, mark_crossings=True,
             ax.plot(c[:, 0], c[:, 1], clip_on=False, **CROSSING_STYLE)
             handles.append(Line2D([], [], label="crossing (non-generic)", **CROSSING_STYLE))
     if mark_cusps:
-        cp = cusp_points(m)
+        cp = _computed(m, "cusps")
         if len(cp):
             th = wrap(cp.theta[:, 1:])
             ax.plot(th[:, 0], th[:, 1], clip_on=False, **CUSP_STYLE)
@@ -319,20 +339,18 @@ def auto_inset(m, frac: float = 0.12) -> tuple[float, float, float, float] | Non
     when no region is that small, the cusps and nodes if their cluster is.
     Returns None when every feature is large enough.
     """
-    from .cusps import cusp_points, node_points
-    from .ik import workspace_regions
-    from .singularities import critical_curves, f1_points
+    from .singularities import f1_points
 
-    pts = np.concatenate(critical_curves(m))
+    pts = np.concatenate(_computed(m, "curves"))
     size = float(max(np.ptp(pts[:, 0]), np.ptp(pts[:, 1])))
     boxes = []
-    for reg in workspace_regions(m).regions:
+    for reg in _computed(m, "regions").regions:
         if not reg.bounded:
             continue
         b = region_extent(m, reg, span=size)
         if max(b[1] - b[0], b[3] - b[2]) < frac * size:
             boxes.append(b)
-    special = [p.points for p in (cusp_points(m), node_points(m)) if len(p)]
+    special = [p.points for p in (_computed(m, "cusps"), _computed(m, "nodes")) if len(p)]
     if boxes:
         b = np.array(boxes)
         r0, r1, z0, z1 = b[:, 0].min(), b[:, 1].max(), b[:, 2].min(), b[:, 3].max()
@@ -387,31 +405,30 @@ def _draw_section(m, ax, *, label_regions, mark_cusps, mark_nodes, box=None,
     """Draw the section layers into ``ax``; returns the legend handles."""
     from matplotlib.lines import Line2D
 
-    from .cusps import cusp_points, node_points
-    from .ik import n_ik, workspace_regions
-    from .singularities import critical_curves, f1_points
+    from .ik import n_ik
+    from .singularities import f1_points
 
     handles = []
-    for k, curve in enumerate(critical_curves(m)):
+    for k, curve in enumerate(_computed(m, "curves")):
         ax.plot(curve[:, 0], curve[:, 1], color=F2_COLOURS[k], linewidth=1.6, zorder=3)
         handles.append(Line2D([], [], color=F2_COLOURS[k], linewidth=1.6,
-                              label=rf"image of $F_2$ branch {k}"))
+                              label=f"image of F\u2082 branch {k}"))
     f1 = f1_points(m)
     if len(f1):
         ax.plot(f1[:, 0], f1[:, 1], **F1_POINT_STYLE)
-        handles.append(Line2D([], [], label=r"image of an $F_1$ line", **F1_POINT_STYLE))
+        handles.append(Line2D([], [], label="image of an F\u2081 line", **F1_POINT_STYLE))
     if mark_cusps:
-        cp = cusp_points(m)
+        cp = _computed(m, "cusps")
         if len(cp):
             ax.plot(cp.rho, cp.z, **CUSP_STYLE)
             handles.append(Line2D([], [], label="cusp", **CUSP_STYLE))
     if mark_nodes:
-        nd = node_points(m)
+        nd = _computed(m, "nodes")
         if len(nd):
             ax.plot(nd.rho, nd.z, **NODE_STYLE)
             handles.append(Line2D([], [], label="node", **NODE_STYLE))
     if label_regions:
-        for reg in workspace_regions(m).regions:
+        for reg in _computed(m, "regions").regions:
             rho, z = (float(v) for v in reg.sample)
             places = [(rho, z)] if reg.symmetric else [(rho, z), (rho, -z)]
             if not reg.bounded:
@@ -425,7 +442,7 @@ def _draw_section(m, ax, *, label_regions, mark_cusps, mark_nodes, box=None,
                     continue
                 count = int(n_ik(m, x, y))
                 ax.text(x, y, f"{count}", ha="center", va="center", fontsize=fontsize,
-                        fontweight="bold", zorder=7, gid=REGION_LABEL_GID, clip_on=True,
+                        zorder=7, gid=REGION_LABEL_GID, clip_on=True,
                         bbox=dict(boxstyle="round,pad=0.2", fc="white", ec="0.5", alpha=0.9))
     return handles
 
@@ -466,8 +483,6 @@ def plot_section(m, ax=None, *, label_regions=True, mark_cusps=True, mark_nodes=
     """
     from matplotlib.ticker import MaxNLocator
 
-    from .singularities import critical_curves
-
     ax = _get_ax(ax)
     box = auto_inset(m) if isinstance(inset, str) and inset == "auto" else inset
     if isinstance(box, str):
@@ -476,7 +491,7 @@ def plot_section(m, ax=None, *, label_regions=True, mark_cusps=True, mark_nodes=
         box = tuple(float(v) for v in box)
         if len(box) != 4 or not (box[0] < box[1] and box[2] < box[3]):
             raise ValueError(f"inset must be (rho0, rho1, z0, z1) with rho0 < rho1, z0 < z1; got {inset!r}")
-    pts = np.concatenate(critical_curves(m))
+    pts = np.concatenate(_computed(m, "curves"))
     size = float(max(np.ptp(pts[:, 0]), np.ptp(pts[:, 1])))
     pad = 0.1 * size
     x0, x1 = max(0.0, pts[:, 0].min() - pad), pts[:, 0].max() + pad
@@ -490,7 +505,7 @@ def plot_section(m, ax=None, *, label_regions=True, mark_cusps=True, mark_nodes=
     ax.set_ylim(y0, y1)
     ax.set_aspect("equal", adjustable="box")
     ax.axhline(0.0, color="0.8", linewidth=0.6, zorder=1)
-    ax.set_xlabel(r"$\rho = \sqrt{x^2 + y^2}$")
+    ax.set_xlabel(r"$\rho$")
     ax.set_ylabel(r"$z$")
     ax.cuspidal_inset = None
     if box is not None:
@@ -515,6 +530,12 @@ def plot_section(m, ax=None, *, label_regions=True, mark_cusps=True, mark_nodes=
         ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.13),
                   ncol=2, fontsize=9, frameon=False)
     return ax
+
+
+def param_text(m) -> str:
+    """``'d₃ = 0.21, r₂ = 0.1, d₄ = 0.05 (d₂ = 1)'`` (plain Unicode, no mathtext)."""
+    return (f"d\u2083 = {m.d3:g}, r\u2082 = {m.r2:g}, d\u2084 = {m.d4:g} "
+            f"(d\u2082 = 1)")
 
 
 def plot_manipulator(m, name=None, title=None, *, inset="auto",
@@ -545,6 +566,6 @@ def plot_manipulator(m, name=None, title=None, *, inset="auto",
     a1.set_title(f"{prefix}joint space")
     a2.set_title(f"{prefix}workspace section")
     if title is None:
-        title = f"$d_3 = {m.d3:g}$, $r_2 = {m.r2:g}$, $d_4 = {m.d4:g}$ ($d_2 = 1$)"
+        title = param_text(m)
     fig.suptitle(title)
     return fig
