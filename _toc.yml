@@ -6,5 +6,6 @@
 format: jb-book
 root: book/01_introduction
 chapters:
+  - file: book/02_preliminaries
   - file: book/03_problem_formulation
   - file: book/05_examples

@@ -234,6 +234,24 @@ def test_solutions_per_aspect(m, most):
     assert_allclose(per.sum(axis=1), [len(ik(m, p)) for p in pts])
 
 
+@pytest.mark.parametrize("m", [FIG1, TABLE4A, TABLE4B])
+def test_solutions_per_aspect_vectorized_matches_single(m):
+    rng = np.random.default_rng(6)
+    pts = m.fk(rng.uniform(-np.pi, np.pi, (100, 3)))
+    many = solutions_per_aspect(m, pts)
+    assert many.shape == (100, 2 + (m.d4 > m.d3) * 2)
+    for p, row in zip(pts, many):
+        sols = ik(m, p)
+        ref = np.bincount(aspect_index(m, sols[:, 1], sols[:, 2]), minlength=many.shape[1])
+        assert_allclose(row, ref)
+        assert_allclose(solutions_per_aspect(m, p), ref)
+
+
+def test_solutions_per_aspect_bad_shape():
+    with pytest.raises(ValueError, match="points"):
+        solutions_per_aspect(FIG1, np.zeros((2, 2)))
+
+
 @settings(max_examples=30, deadline=None)
 @given(lengths, lengths, lengths)
 def test_non_cuspidal_generic_has_one_solution_per_aspect(d3, d4, r2):
@@ -245,6 +263,5 @@ def test_non_cuspidal_generic_has_one_solution_per_aspect(d3, d4, r2):
     except ValueError:
         assume(False)
     rng = np.random.default_rng(5)
-    pts = m.fk(rng.uniform(-np.pi, np.pi, (40, 3)))
-    for p in pts:
-        assert solutions_per_aspect(m, p).max() <= 1
+    pts = m.fk(rng.uniform(-np.pi, np.pi, (200, 3)))
+    assert solutions_per_aspect(m, pts).max() <= 1

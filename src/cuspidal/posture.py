@@ -613,15 +613,34 @@ def aspect_index(m: Manipulator, theta2, theta3) -> np.ndarray:
     return np.argmin(above, axis=-1)
 
 
-def solutions_per_aspect(m: Manipulator, point) -> np.ndarray:
-    """Number of IK solutions of ``point`` in each aspect (generic ``m``).
+def solutions_per_aspect(m: Manipulator, points) -> np.ndarray:
+    """Number of IK solutions of points in each aspect (generic ``m``).
 
-    Returns an integer array of length ``2 + number of F1 lines``, indexed as
-    in :func:`aspect_index`.
+    Parameters
+    ----------
+    m : Manipulator
+        A generic manipulator (see :func:`aspect_index`).
+    points : array_like, shape (3,) or (k, 3)
+        Points ``(x, y, z)``.  Their IK solutions are computed in the section
+        (:func:`section_ik` at ``(sqrt(x^2 + y^2), z)``): a rotation about the
+        ``z`` axis changes ``theta1`` only, not the aspect.
+
+    Returns
+    -------
+    ndarray of int, shape (n_curves,) or (k, n_curves)
+        ``n_curves = 2 + number of F1 lines``, indexed as in
+        :func:`aspect_index`.
     """
-    sols = ik(m, point)
+    p = np.asarray(points, dtype=float)
+    single = p.ndim == 1
+    p = np.atleast_2d(p)
+    if p.shape[-1] != 3 or p.ndim != 2:
+        raise ValueError(f"points must have shape (3,) or (k, 3); got {np.shape(points)}")
     ncurves = 2 + len(f1_theta3(m))
-    if len(sols) == 0:
-        return np.zeros(ncurves, dtype=int)
-    lab = aspect_index(m, sols[:, 1], sols[:, 2])
-    return np.bincount(lab, minlength=ncurves)
+    sols = section_ik(m, np.hypot(p[:, 0], p[:, 1]), p[:, 2])  # (k, 4, 3)
+    ok = np.all(np.isfinite(sols), axis=-1)
+    lab = aspect_index(m, np.where(ok, sols[..., 1], 0.0), np.where(ok, sols[..., 2], 0.0))
+    out = np.zeros((len(p), ncurves), dtype=int)
+    for k in range(ncurves):
+        out[:, k] = np.sum(ok & (lab == k), axis=1)
+    return out[0] if single else out
