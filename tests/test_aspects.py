@@ -5,7 +5,7 @@ from scipy import ndimage
 from cuspidal import Manipulator, aspects, crossing_points, is_generic
 
 
-def grid_components(m, n=1200, hole=0.0):
+def grid_components(m, n=1200, hole=0.0, samples=None):
     """Components of the torus minus {det J = 0}, from a sign grid with wrap.
 
     ``hole``: pixels closer than this to a crossing point are removed, which
@@ -42,6 +42,9 @@ def grid_components(m, n=1200, hole=0.0):
                 ra, rb = find(x), find(y)
                 if ra != rb:
                     parent[rb] = ra
+    if samples is not None:  # the component of each sample point
+        ij = np.floor((np.asarray(samples) + np.pi) / (2 * np.pi) * n).astype(int) % n
+        return [find(labels[i, j]) if labels[i, j] else None for i, j in ij]
     return len({find(x) for x in range(1, nlab + 1)})
 
 
@@ -68,8 +71,13 @@ def test_non_generic_strict_aspects_against_sign_grid_with_holes(p):
     assert a.n_aspects_merged < a.n_aspects
 
 
-def test_aspect_samples_lie_in_distinct_aspects():
-    m = Manipulator(0.75, 0.85, 0.52)
+@pytest.mark.parametrize("p", NON_GENERIC + [(0.21, 0.2105, 0.2)])
+def test_aspect_samples_lie_in_distinct_aspects(p):
+    m = Manipulator(*p)
     a = aspects(m)
     assert a.samples.shape == (a.n_aspects, 2)
     assert np.all(np.abs(m.det_jacobian(a.samples[:, 0], a.samples[:, 1])) > 1e-6)
+    # curves cross at small angles here (about 0.17 rad for the last case):
+    # the hole must be wide enough for the pinched regions to span pixels
+    comp = grid_components(m, n=3000, hole=0.06, samples=a.samples)
+    assert None not in comp and len(set(comp)) == a.n_aspects

@@ -128,27 +128,35 @@ def aspects(m: Manipulator) -> Aspects:
     for j in range(n):
         jn = (j + 1) % n
         left, right = orders[j], orders[jn]
-        # align right to left: try each rotation, count swapped adjacent pairs
-        best = None
-        for rot in range(ncurves):
-            r = right[rot:] + right[:rot]
-            diff = [i for i in range(ncurves) if r[i] != left[i]]
-            if best is None or len(diff) < len(best[1]):
-                best = (r, diff, rot)
-        r, diff, rot = best
+        # the curves meeting at this crossing, adjacent in the cyclic order
+        v = _curve_values(m, float(c2s[jn]))
         pinched = set()
-        for i in diff:
-            ip = (i + 1) % ncurves
-            if ip in diff and left[i] == r[ip] and left[ip] == r[i]:
-                pinched.add(i)
-        if diff and not pinched:
+        for pos in range(ncurves):
+            a, b = left[pos], left[(pos + 1) % ncurves]
+            if abs(float(wrap(v[a] - v[b]))) < 1e-9:
+                pinched.add(pos)
+        if not pinched:
             raise RuntimeError(f"cannot follow the singular curves of {m} across a crossing")
-        if not diff:
-            tangency = True
+        swapped = list(left)
+        for pos in pinched:
+            q = (pos + 1) % ncurves
+            swapped[pos], swapped[q] = swapped[q], swapped[pos]
+        rot = None
+        for target in (swapped, list(left)):  # crossing, else touching (tangency)
+            for k in range(ncurves):
+                if right[k:] + right[:k] == target:
+                    rot = k
+                    break
+            if rot is not None:
+                if target is not swapped:
+                    tangency = True
+                break
+        if rot is None:
+            raise RuntimeError(f"cannot follow the singular curves of {m} across a crossing")
         for pos in range(ncurves):
             a, b = j * ncurves + pos, jn * ncurves + (pos + rot) % ncurves
             union(parent_m, a, b)
-            if pos not in pinched and not (not diff and _is_touching(m, c2s[jn], left, pos)):
+            if pos not in pinched:
                 union(parent, a, b)
     roots: dict[int, tuple[float, float]] = {}
     for j in range(n):
@@ -159,13 +167,6 @@ def aspects(m: Manipulator) -> Aspects:
     n_merged = len({find(parent_m, x) for x in range(n * ncurves)})
     samples = np.array(sorted(roots.values()))
     return Aspects(len(roots), n_merged, cross, samples, tangency)
-
-
-def _is_touching(m: Manipulator, theta2: float, order: list[int], pos: int) -> bool:
-    """Whether the gap at ``pos`` is pinched at a tangency at ``theta2``."""
-    v = _curve_values(m, float(theta2))
-    a, b = order[pos], order[(pos + 1) % len(order)]
-    return abs(float(wrap(v[a] - v[b]))) < 1e-9
 
 
 def count_aspects(m: Manipulator) -> int:
