@@ -9,3 +9,4 @@ chapters:
   - file: book/02_preliminaries
   - file: book/03_problem_formulation
   - file: book/05_examples
+  - file: book/08_your_manipulator
