@@ -6,6 +6,8 @@ SHELL := /bin/bash
 # An inherited non-interactive backend (e.g. MPLBACKEND=Agg) silently drops
 # every inline figure of the notebooks: never pass it on.
 unexport MPLBACKEND
+# Every kernel start would otherwise recompile the imported modules (~5 s).
+unexport PYTHONDONTWRITEBYTECODE
 export PYTHONHASHSEED := 0
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 # The venv's own kernelspec ("python3") wins over any user-level one.
@@ -44,6 +46,7 @@ $(UV): | $(PY)
 $(STAMP): requirements.txt pyproject.toml | $(UV)
 	$(UV) pip install --python $(PY) --compile-bytecode --quiet -r requirements.txt
 	$(UV) pip install --python $(PY) --compile-bytecode --quiet --no-deps -e .
+	$(PY) -m compileall -q -j 2 $(VENV)/lib > /dev/null || true
 	touch $@
 
 venv: $(STAMP)
