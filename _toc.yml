@@ -8,5 +8,7 @@ root: book/01_introduction
 chapters:
   - file: book/02_preliminaries
   - file: book/03_problem_formulation
+  - file: book/04_analysis
   - file: book/05_examples
+  - file: book/06_conclusions
   - file: book/08_your_manipulator
