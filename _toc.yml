@@ -11,4 +11,5 @@ chapters:
   - file: book/04_analysis
   - file: book/05_examples
   - file: book/06_conclusions
+  - file: book/07_parameter_atlas
   - file: book/08_your_manipulator
