@@ -96,3 +96,45 @@ def test_json_and_text_outputs():
 def test_classification_is_deterministic():
     p = (1.11, 1.4, 0.13)
     assert classify(p) == classify(p)
+
+
+# Cases found by the atlas and the cell sweeps that the region sweep once got
+# wrong (level tolerance too loose next to a node close to a curve's top).
+@pytest.mark.parametrize(
+    "p",
+    [
+        (1.845, 0.91875, 1.0),
+        (1.4669229915693682, 0.5256179435824443, 1.3387545091137942),
+        (0.735, 0.31875, 1.0),
+        (0.965, 0.9310204081632653, 0.19),
+        pytest.param((0.22057724495123027, 0.2182780937377068, 0.10225197715753395),
+                     marks=pytest.mark.slow),  # tiny regions: a 4000 x 4000 mesh
+    ],
+)
+def test_former_sweep_failures(p):
+    from cuspidal import workspace_regions
+
+    from ._brute import preimage_count
+
+    m = Manipulator(*p)
+    regions = workspace_regions(m)
+    samples = np.array([r.sample for r in regions.regions])
+    n = 4000 if p[0] < 0.3 else 1500
+    assert preimage_count(m, samples, n=n).tolist() == [r.n_ik for r in regions.regions]
+    assert classify(m).n_ik_max == 4
+
+
+def test_lead_s_surface_has_a_cusp_at_theta3_pi():
+    # d3 = d4 (1 + r2^2): the sextic loses its leading term (t = inf)
+    from cuspidal import count_cusps, cusp_points
+
+    assert count_cusps(0.04, 0.02, 1.0) == count_cusps(0.0400001, 0.02, 1.0) == 4
+    cp = cusp_points(Manipulator(0.04, 0.02, 1.0))
+    assert np.any(np.isclose(np.abs(cp.theta[:, 2]), np.pi))
+
+
+def test_unresolved_near_a_surface_raises_clearly():
+    from cuspidal.classify import UnresolvedError
+
+    with pytest.raises(UnresolvedError, match="separating surface"):
+        classify((0.02848569516125108, 0.028462649379338692, 0.028439583351838646))

@@ -19,7 +19,20 @@ __all__ = [
     "surface_distances",
     "SURFACES",
     "DEGENERACY_TOL",
+    "UnresolvedError",
 ]
+
+class UnresolvedError(RuntimeError):
+    """The regions of a manipulator's workspace could not be resolved.
+
+    Raised by :func:`classify` when the floating-point sweep of the section
+    fails its own consistency checks (two samples of one region with
+    different numbers of solutions, or cusps without a region of four
+    solutions).  It happens only very near a separating surface (the message
+    names the nearest one), where the regions are smaller than the sweep's
+    tolerance; such a manipulator is not put in a class.
+    """
+
 
 #: A manipulator whose normalised distance ``|p| / |grad p|`` to a separating
 #: surface ``p = 0`` is below this value is reported as degenerate.
@@ -197,8 +210,22 @@ def classify(m: Manipulator | tuple) -> Classification:
         m = Manipulator(*m)
     asp = aspects(m)
     generic = is_generic(m)
-    regions = workspace_regions(m)
     n_cusps = int(count_cusps(m.d3, m.d4, m.r2))
+    try:
+        regions = workspace_regions(m)
+        problem = None
+        if n_cusps > 0 and regions.n_ik_max < 4:
+            problem = "it has cusps but no region with four solutions was found"
+    except RuntimeError as exc:
+        problem = str(exc)
+    if problem is not None:
+        dist = surface_distances(m.d3, m.d4, m.r2)
+        name = min(dist, key=dist.get)
+        raise UnresolvedError(
+            f"the workspace regions of {m} could not be resolved ({problem}); it lies "
+            f"at normalised distance {dist[name]:.1e} from the separating surface "
+            f"'{name}' (degenerate below {DEGENERACY_TOL:g})"
+        )
     n_ik_max = regions.n_ik_max
     homotopy = homotopy_class(singular_curves(m)) if generic and n_ik_max == 4 else None
     degenerate = degenerate_surface(m.d3, m.d4, m.r2)

@@ -81,8 +81,19 @@ def batch_roots(coeffs: np.ndarray) -> np.ndarray:
 def _cusp_candidates(d3, d4, r2, imag_tol: float = 1e-7):
     """Real roots of ``S`` and their admissibility data, vectorized."""
     d3, d4, r2 = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (d3, d4, r2)))
-    roots = batch_roots(cusp_sextic(d3, d4, r2))
-    real = np.abs(roots.imag) <= imag_tol * (1.0 + np.abs(roots))
+    c = cusp_sextic(d3, d4, r2)
+    # On lead_S (d3 = d4 (1 + r2^2)) the leading coefficient vanishes: one root
+    # is t = inf, theta3 = pi, and the others are those of the quintic.
+    lead0 = np.abs(c[..., 0]) <= 1e-13 * np.max(np.abs(c), axis=-1)
+    roots = np.empty(c.shape[:-1] + (6,), dtype=complex)
+    if np.any(~lead0):
+        roots[~lead0] = batch_roots(c[~lead0])
+    if np.any(lead0):
+        roots[lead0, :5] = batch_roots(c[lead0][..., 1:])
+        roots[lead0, 5] = np.inf
+    with np.errstate(invalid="ignore"):
+        real = np.abs(roots.imag) <= imag_tol * (1.0 + np.abs(roots))
+    real |= np.isinf(roots.real)
     t = roots.real
     th3 = 2.0 * np.arctan(t)
     s3, c3 = np.sin(th3), np.cos(th3)
@@ -205,14 +216,16 @@ def count_cusps(d3, d4, r2) -> np.ndarray:
     d3, d4, r2 = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (d3, d4, r2)))
     shape = d3.shape
     d3, d4, r2 = d3.ravel(), d4.ravel(), r2.ravel()
-    chain, ok = _sturm_chain(cusp_sextic(d3, d4, r2))
+    with np.errstate(all="ignore"):  # ill-conditioned rows are redone below
+        chain, ok = _sturm_chain(cusp_sextic(d3, d4, r2))
     a2, a1, b2, b1 = _admissible_bounds(d3, d4, r2)
     inf = np.full_like(d3, np.inf)
-    n = (
-        _variations(chain, -inf) - _variations(chain, a2)
-        + _variations(chain, a1) - _variations(chain, b2)
-        + _variations(chain, b1) - _variations(chain, inf)
-    )
+    with np.errstate(all="ignore"):
+        n = (
+            _variations(chain, -inf) - _variations(chain, a2)
+            + _variations(chain, a1) - _variations(chain, b2)
+            + _variations(chain, b1) - _variations(chain, inf)
+        )
     out = 2 * n
     if np.any(~ok):
         *_, adm = _cusp_candidates(d3[~ok], d4[~ok], r2[~ok])
@@ -253,6 +266,8 @@ def _section(points3: np.ndarray) -> np.ndarray:
 
 
 def _polish_sextic(m: Manipulator, t: float) -> float:
+    if not np.isfinite(t):  # the root t = inf (theta3 = pi) on lead_S
+        return float(t)
     c = cusp_sextic(m.d3, m.d4, m.r2)
     dc = np.polyder(c)
     for _ in range(4):

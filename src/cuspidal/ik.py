@@ -162,6 +162,12 @@ def _newton(m: Manipulator, th: np.ndarray, p: np.ndarray, iters: int = 3) -> np
 
 # --- regions of the section --------------------------------------------------
 
+#: Levels of the sweep closer than this (relative to the height of the
+#: section) are one level, and the end of a curve piece that close to a level
+#: lies on it.
+LEVEL_TOL = 1e-13
+
+
 @dataclass(frozen=True)
 class Region:
     """One region of the section (both halves, ``z < 0`` and ``z > 0``).
@@ -332,7 +338,7 @@ def _slabs(m: Manipulator, pieces: list[_Piece], lv: list[float]):
     """
     lv = np.unique(np.array(lv))
     zmax = lv[-1]
-    tol = 1e-12 * max(1.0, zmax)
+    tol = LEVEL_TOL * max(1.0, zmax)  # the same tolerance as for ends on event lines
     keep = [lv[0]]
     for v in lv[1:]:
         if v - keep[-1] > tol:
@@ -441,7 +447,7 @@ def workspace_regions(m: Manipulator) -> Regions:
     for s in range(nsl):
         uf.union((nsl - 1, 0), (s, len(order[s])))
     # rho of every piece on every event line it touches: its end, or a crossing
-    etol = 1e-9 * max(1.0, zmax)
+    etol = LEVEL_TOL * max(1.0, zmax)
     touch: list[tuple[int, list[int]]] = []
     ends: dict[tuple[int, int], float] = {}
     todo: list[tuple[int, int]] = []
