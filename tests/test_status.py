@@ -52,8 +52,12 @@ def test_tables_agreement_counted(tree):
         {"i": 1, "j": 1, "k": 5, "n_cusps": 2, "generic": "false", "n_aspects": 4, "homotopy": ""},
     ]
     computed = [
-        {"i": 1, "j": 1, "k": 1, "n_cusps": 0, "generic": "True", "n_aspects": "2.0", "homotopy": ""},
-        {"i": 1, "j": 1, "k": 6, "n_cusps": 0, "generic": "True", "n_aspects": 2, "homotopy": ""},
+        # the paper's n_aspects is compared with the merged count; the strict
+        # count (n_aspects) plays no part
+        {"i": 1, "j": 1, "k": 1, "n_cusps": 0, "generic": "True", "n_aspects": 3,
+         "n_aspects_merged": "2.0", "homotopy": ""},
+        {"i": 1, "j": 1, "k": 6, "n_cusps": 0, "generic": "True", "n_aspects": 4,
+         "n_aspects_merged": 2, "homotopy": ""},
     ]
     _write_csv(tree / "data" / "paper_tables.csv", paper)
     _write_csv(tree / "data" / "classification.csv", computed)

@@ -39,6 +39,10 @@ __all__ = [
 
 #: Columns of classification.csv / paper_tables.csv compared for Tables 1-3.
 COMPARED_COLUMNS = ("n_cusps", "n_ik_max", "generic", "n_aspects", "homotopy")
+#: The paper's aspect counts are those with regions that touch only at a
+#: crossing point taken as one (see :mod:`cuspidal.aspects`), so its
+#: ``n_aspects`` is compared with the computed ``n_aspects_merged``.
+COMPUTED_NAME = {"n_aspects": "n_aspects_merged"}
 KEY_COLUMNS = ("i", "j", "k")
 
 
@@ -132,8 +136,9 @@ def compare_tables(computed: list[dict[str, str]], paper: list[dict[str, str]],
         if crow is None:
             missing += 1
             continue
-        cols = [c for c in COMPARED_COLUMNS if c in prow and c in crow]
-        if all(_norm(prow[c]) == _norm(crow[c]) for c in cols):
+        pairs = [(c, COMPUTED_NAME.get(c, c)) for c in COMPARED_COLUMNS]
+        pairs = [(p, q) for p, q in pairs if p in prow and q in crow]
+        if all(_norm(prow[p]) == _norm(crow[q]) for p, q in pairs):
             agree += 1
     return {"cells": cells, "agree": agree, "differ": cells - agree - missing,
             "missing": missing}
