@@ -25,13 +25,14 @@ SANITIZE := book/sanitize.cfg
 BUILD   := _build
 INDEX   := $(BUILD)/html/index.html
 
-.PHONY: help venv vendor book test unit nbval notebooks lock browser bench clean
+.PHONY: help venv vendor book test unit nbval notebooks data lock browser bench clean
 
 help:
 	@echo "make book       build the HTML book (every notebook executed) -> $(INDEX)"
 	@echo "make test       unit tests (tests/) and nbval over book/*.ipynb"
 	@echo "make notebooks  re-execute book/*.ipynb in place (commit the outputs)"
 	@echo "make browser    headless-chromium check of the built book (after make book)"
+	@echo "make data       recompute data/ (CAD cells, Table 4, the cell sweep, the atlas; ~10 min)"
 	@echo "make bench      time the library's hot paths (classify, count_cusps)"
 	@echo "make lock       recompile requirements.txt from pyproject.toml"
 	@echo "make clean      remove build products (keeps .venv)"
@@ -93,6 +94,14 @@ nbval: $(STAMP)
 
 browser: $(STAMP)
 	$(call pytest,-m browser -o addopts= tests/test_browser.py)
+
+# Everything in data/ that code computes (the paper's transcribed tables are
+# not touched). Run it after a change under src/, then `make notebooks`.
+data: $(STAMP)
+	$(PY) -m cuspidal.cad --write
+	$(PY) -m cuspidal.examples
+	$(PY) -m cuspidal.analysis --workers 2
+	$(PY) -m cuspidal.atlas --jobs 2
 
 bench: $(STAMP)
 	$(PY) benchmarks/bench_library.py
