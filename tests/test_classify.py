@@ -107,6 +107,7 @@ def test_classification_is_deterministic():
         (1.4669229915693682, 0.5256179435824443, 1.3387545091137942),
         (0.735, 0.31875, 1.0),
         (0.965, 0.9310204081632653, 0.19),
+        (1.97, 1.85625, 0.2475),  # a cusp 3e-14 below the top of a curve
         pytest.param((0.22057724495123027, 0.2182780937377068, 0.10225197715753395),
                      marks=pytest.mark.slow),  # tiny regions: a 4000 x 4000 mesh
     ],

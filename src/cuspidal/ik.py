@@ -471,7 +471,17 @@ def workspace_regions(m: Manipulator) -> Regions:
         below = order[s - 1] if s > 0 else []
         above = order[s]
         rho_at = {i: ends[(s, i)] for i in touching}
-        pts = np.unique(np.round(np.array(list(rho_at.values())), 12)) if rho_at else np.empty(0)
+        # pieces lying along the event line (both ends on it, e.g. a cusp a
+        # hair below a curve's top): the line is on the curve there, so the
+        # gaps inside their rho-intervals join nothing
+        flat = []
+        for p in pieces:
+            if abs(p.za - levels[s]) <= etol and abs(p.zb - levels[s]) <= etol:
+                ra = float(_abs_z(m, p.a, p.branch)[0])
+                rb = float(_abs_z(m, p.b, p.branch)[0])
+                flat.append((min(ra, rb), max(ra, rb)))
+        values = list(rho_at.values()) + [v for f in flat for v in f]
+        pts = np.unique(np.round(np.array(values), 12)) if values else np.empty(0)
         merged = []
         for v in pts:
             if not merged or v - merged[-1] > 1e-9 * max(1.0, v):
@@ -481,6 +491,8 @@ def workspace_regions(m: Manipulator) -> Regions:
         if merged:
             gaps.append(merged[-1] + 1.0)
         for g in gaps:
+            if any(lo < g < hi for lo, hi in flat):
+                continue
             ia = sum(1 for i in above if rho_at[i] < g)
             if s == 0:
                 touches_axis.add(uf.find((0, ia)))
