@@ -1,7 +1,7 @@
 """The eight example manipulators of the paper (Section 5, Table 4, Figure 5).
 
-:data:`EXAMPLES` holds the parameters ``(d3, r2, d4)`` as printed in Table 4
-(lengths over ``d2``): they are the *inputs*.  :func:`table4_rows` recomputes
+:data:`EXAMPLES` holds the parameters ``(d3, r2, d4)`` as printed in Table 4, read
+from ``data/table4_points.csv`` (lengths over ``d2``): they are the *inputs*.  :func:`table4_rows` recomputes
 every other column of Table 4 from them (cell with
 :func:`cuspidal.cad.locate_cell`, aspects, cuspidality, class) and never
 reads the printed answers; :func:`printed_table4` reads the paper's Table 4,
@@ -32,17 +32,15 @@ __all__ = [
     "cli_command",
 ]
 
-#: Table 4 of the paper, parameters as printed: ``fig -> (d3, r2, d4)``.
-EXAMPLES: dict[str, tuple[float, float, float]] = {
-    "a": (0.21, 0.10, 0.05),
-    "b": (0.21, 0.19, 0.25),
-    "c": (0.21, 0.20, 0.21),
-    "d": (1.36, 0.35, 0.75),
-    "e": (0.75, 0.52, 0.85),
-    "f": (1.11, 0.13, 1.40),
-    "g": (1.97, 1.00, 0.10),
-    "h": (1.97, 1.00, 1.54),
-}
+def _printed_parameters() -> dict[str, tuple[float, float, float]]:
+    with paths.data_file("table4_points.csv").open(newline="") as fh:
+        return {r["fig"]: (float(r["d3"]), float(r["r2"]), float(r["d4"])) for r in csv.DictReader(fh)}
+
+
+#: Table 4 of the paper, parameters as printed: ``fig -> (d3, r2, d4)``, read
+#: from the transcription ``data/table4_points.csv`` (only the parameters are
+#: used as input; the printed classes are read only by the comparison).
+EXAMPLES: dict[str, tuple[float, float, float]] = _printed_parameters()
 
 #: Columns of ``data/table4.csv``.
 TABLE4_COLUMNS = (
