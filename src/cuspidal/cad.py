@@ -68,7 +68,6 @@ __all__ = [
     "other_surfaces",
     "surface_distance",
     "nearest_surface",
-    "sextic_cusp_count",
     "simplest_between",
     "cells_csv",
     "write_cells_csv",
@@ -754,34 +753,6 @@ def nearest_surface(d3: float, r2: float, d4: float, include_other: bool = False
         names += list(other_surfaces())
     best = min(((surface_distance(n, d3, r2, d4), n) for n in names))
     return best[1], best[0]
-
-
-# ---------------------------------------------------------------------------
-# the cusp count read off the sextic (used to test which surfaces matter)
-# ---------------------------------------------------------------------------
-def sextic_cusp_count(d3: float, r2: float, d4: float) -> int:
-    """Number of cusp points in the half-plane ``(rho >= 0, z)``.
-
-    Twice the number of real roots ``t`` of ``S`` (plus ``t = oo`` when the
-    leading coefficient vanishes) at which ``Z(t) > 0``; floating point, for
-    generic points only.
-    """
-    import numpy as np
-
-    Sx = symbolic.cusp_sextic()
-    d3s, d4s, r2s = symbolic.SYM.d3, symbolic.SYM.d4, symbolic.SYM.r2
-    coeffs = [float(c.subs({d3s: d3, d4s: d4, r2s: r2})) for c in Sx.all_coeffs()]
-    roots = np.roots(coeffs)
-    real = [r.real for r in roots if abs(r.imag) < 1e-9 * max(1.0, abs(r))]
-    n = 0
-    for t in real:
-        c3, s3 = (1 - t * t) / (1 + t * t), 2 * t / (1 + t * t)
-        D = d3 * s3 - r2 * c3
-        A = d3 + d4 * c3
-        c2 = -s3 / D
-        if A * A * (1 - c2 * c2) > 0:
-            n += 1
-    return 2 * n
 
 
 # ---------------------------------------------------------------------------
