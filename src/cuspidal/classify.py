@@ -7,7 +7,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from .aspects import aspects
-from .cusps import count_cusps, node_points
+from .cusps import count_cusps
 from .ik import workspace_regions
 from .kinematics import Manipulator
 from .singularities import homotopy_class, is_generic, singular_curves
@@ -236,7 +236,7 @@ def classify(m: Manipulator | tuple) -> Classification:
         d4=m.d4,
         r2=m.r2,
         n_cusps=n_cusps,
-        n_nodes=len(node_points(m)),
+        n_nodes=len(regions.nodes),
         n_aspects=asp.n_aspects,
         n_aspects_merged=asp.n_aspects_merged,
         generic=generic,

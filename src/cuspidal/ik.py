@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .cusps import batch_roots, cusp_points, node_points
+from .cusps import CuspPoints, batch_roots, cusp_points, node_points
 from .kinematics import Manipulator, fk, jacobian, quartic_coefficients
 from .singularities import arc_point, f2_theta3
 
@@ -202,10 +202,14 @@ class Regions:
         One entry per region of the upper half-plane (mirror pairs once).
     levels : ndarray
         The sweep's event levels ``z >= 0``.
+    nodes : CuspPoints
+        The nodes of the critical curves (:func:`cuspidal.cusps.node_points`),
+        whose levels the sweep uses.
     """
 
     regions: tuple[Region, ...]
     levels: np.ndarray = field(repr=False)
+    nodes: CuspPoints = field(repr=False)
 
     @property
     def n_regions(self) -> int:
@@ -523,4 +527,4 @@ def workspace_regions(m: Manipulator) -> Regions:
             )
         )
     regions.sort(key=lambda r: (r.bounded, r.n_ik, r.sample))  # the outside first
-    return Regions(tuple(regions), levels)
+    return Regions(tuple(regions), levels, nodes)
