@@ -107,6 +107,8 @@ bench: $(STAMP)
 	$(PY) benchmarks/bench_library.py
 
 # --- notebooks executed in place -------------------------------------------
+# Stream outputs are merged after execution: how a kernel splits its stdout
+# into chunks varies from run to run, and the committed files must not.
 notebooks: $(STAMP)
 	@for nb in $(NOTEBOOKS); do \
 	    echo "executing $$nb"; \
@@ -114,6 +116,7 @@ notebooks: $(STAMP)
 	        --ExecutePreprocessor.kernel_name=python3 \
 	        --ExecutePreprocessor.timeout=600 \
 	        --ExecutePreprocessor.record_timing=False \
+	        '--Exporter.preprocessors=["nbconvert.preprocessors.CoalesceStreamsPreprocessor"]' \
 	        --log-level=WARN "$$(basename $$nb)"); \
 	done
 
