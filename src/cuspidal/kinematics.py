@@ -7,18 +7,23 @@ Tz(r_i)``) with
 
 * ``alpha1 = 0, d1 = 0, r1 = 0``,
 * ``alpha2 = -90 deg, d2 = 1, r2``,
-* ``alpha3 = +90 deg, d3, r3 = 0``,
+* ``alpha3 = +90 deg, d3, r3`` (the paper: ``r3 = 0``),
 * the end point at distance ``d4`` along ``x3``.
 
-All lengths are divided by ``d2``, so a manipulator is the triple
-``(d3, d4, r2)`` of positive reals.  With ``A = d3 + d4 cos(theta3)`` and
-``B = r2 + d4 sin(theta3)`` the forward kinematics (paper, equation 2) read::
+All lengths are divided by ``d2``, so a manipulator of the paper is the
+triple ``(d3, d4, r2)`` of positive reals; its future work, ``r3 != 0``, adds a
+signed offset ``r3`` (any finite real).  With ``A = d3 + d4 cos(theta3)`` and
+``B = r2 + d4 sin(theta3)`` the forward kinematics (paper, equation 2, and its
+extension to ``r3``) read::
 
-    x = cos(theta1) (1 + A cos(theta2)) - sin(theta1) B
-    y = sin(theta1) (1 + A cos(theta2)) + cos(theta1) B
-    z = -A sin(theta2)
+    x = cos(theta1) (1 + A cos(theta2) + r3 sin(theta2)) - sin(theta1) B
+    y = sin(theta1) (1 + A cos(theta2) + r3 sin(theta2)) + cos(theta1) B
+    z = -A sin(theta2) + r3 cos(theta2)
 
-so that ``rho**2 = x**2 + y**2 = (1 + A cos theta2)**2 + B**2``.
+In frame 2 the end point is ``(A, -r3, d4 sin theta3)``: joint 2 turns the
+vector ``(A, -r3)``, of length ``W = sqrt(A**2 + r3**2)``, which never vanishes
+when ``r3 != 0``.  The quartic (4) keeps its form with ``L = d3**2 + d4**2 +
+r2**2`` replaced by ``L + r3**2``.
 """
 from __future__ import annotations
 
@@ -28,7 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .validation import check_instance, check_shape, real_array, validate_length
+from .validation import check_instance, check_shape, real_array, validate_length, validate_offset
 
 __all__ = [
     "Manipulator",
@@ -51,6 +56,9 @@ class Manipulator:
     ----------
     d3, d4, r2 : float
         Modified-DH lengths divided by ``d2`` (each a finite real > 0).
+    r3 : float, optional
+        The offset along the third joint axis divided by ``d2``: any finite
+        real; ``0`` (the default) is the paper's family.
 
     Examples
     --------
@@ -65,10 +73,18 @@ class Manipulator:
     d3: float
     d4: float
     r2: float
+    r3: float = 0.0
 
     def __post_init__(self) -> None:
         for name in ("d3", "d4", "r2"):
             object.__setattr__(self, name, validate_length(name, getattr(self, name)))
+        object.__setattr__(self, "r3", validate_offset("r3", self.r3))
+
+    def __repr__(self) -> str:
+        # r3 = 0 (the paper's family) keeps the three-parameter form used in
+        # every message and data file of the reproduction
+        tail = "" if self.r3 == 0.0 else f", r3={self.r3!r}"
+        return f"Manipulator(d3={self.d3!r}, d4={self.d4!r}, r2={self.r2!r}{tail})"
 
     # -- kinematics -------------------------------------------------------
     def fk(self, theta: ArrayLike) -> np.ndarray:
@@ -91,6 +107,11 @@ class Manipulator:
     def params(self) -> tuple[float, float, float]:
         """The triple ``(d3, d4, r2)``."""
         return (self.d3, self.d4, self.r2)
+
+    @property
+    def params4(self) -> tuple[float, float, float, float]:
+        """The quadruple ``(d3, d4, r2, r3)``."""
+        return (self.d3, self.d4, self.r2, self.r3)
 
 
 def check_manipulator(m: object, name: str = "m") -> None:
@@ -160,9 +181,14 @@ def fk(m: Manipulator, theta: ArrayLike) -> np.ndarray:
     t1, t2, t3 = _angles(theta)
     A = m.d3 + m.d4 * np.cos(t3)
     B = m.r2 + m.d4 * np.sin(t3)
-    u = 1.0 + A * np.cos(t2)
     c1, s1 = np.cos(t1), np.sin(t1)
-    return np.stack([c1 * u - s1 * B, s1 * u + c1 * B, -A * np.sin(t2)], axis=-1)
+    if m.r3 == 0.0:
+        u = 1.0 + A * np.cos(t2)
+        z = -A * np.sin(t2)
+    else:
+        u = 1.0 + A * np.cos(t2) + m.r3 * np.sin(t2)
+        z = -A * np.sin(t2) + m.r3 * np.cos(t2)
+    return np.stack([c1 * u - s1 * B, s1 * u + c1 * B, z], axis=-1)
 
 
 def jacobian(m: Manipulator, theta: ArrayLike) -> np.ndarray:
@@ -177,15 +203,20 @@ def jacobian(m: Manipulator, theta: ArrayLike) -> np.ndarray:
     c3, s3 = np.cos(t3), np.sin(t3)
     A = m.d3 + m.d4 * c3
     B = m.r2 + m.d4 * s3
-    u = 1.0 + A * c2
+    if m.r3 == 0.0:
+        u = 1.0 + A * c2
+        du2, dz2 = -A * s2, -A * c2
+    else:
+        u = 1.0 + A * c2 + m.r3 * s2
+        du2, dz2 = -A * s2 + m.r3 * c2, -A * c2 - m.r3 * s2
     dA3, dB3 = -m.d4 * s3, m.d4 * c3
     J = np.empty(np.shape(t1) + (3, 3))
     J[..., 0, 0] = -s1 * u - c1 * B
     J[..., 1, 0] = c1 * u - s1 * B
     J[..., 2, 0] = 0.0
-    J[..., 0, 1] = -c1 * A * s2
-    J[..., 1, 1] = -s1 * A * s2
-    J[..., 2, 1] = -A * c2
+    J[..., 0, 1] = c1 * du2
+    J[..., 1, 1] = s1 * du2
+    J[..., 2, 1] = dz2
     J[..., 0, 2] = c1 * dA3 * c2 - s1 * dB3
     J[..., 1, 2] = s1 * dA3 * c2 + c1 * dB3
     J[..., 2, 2] = -dA3 * s2
@@ -196,7 +227,10 @@ def det_jacobian(m: Manipulator, theta2: ArrayLike, theta3: ArrayLike) -> np.nda
     """Determinant of the Jacobian, in factorised form.
 
     ``det J = d4 (d3 + d4 cos theta3) (sin theta3 + cos theta2 (d3 sin theta3
-    - r2 cos theta3))``.  It does not depend on ``theta1``.  The first factor
+    - r2 cos theta3))``.  It does not depend on ``theta1``.  With an offset
+    ``r3 != 0`` it is ``d4 (A sin theta3 + (A cos theta2 + r3 sin theta2)
+    (d3 sin theta3 - r2 cos theta3))``, ``A = d3 + d4 cos theta3``: the factor
+    ``A`` is gone.  The first factor
     ``d3 + d4 cos theta3`` (the end point on the axis of joint 2) vanishes on
     two lines ``theta3 = +-arccos(-d3/d4)`` when ``d4 > d3``; the second one
     vanishes on two closed curves ``tan theta3 = r2 cos theta2 / (1 + d3 cos
@@ -218,6 +252,9 @@ def det_jacobian(m: Manipulator, theta2: ArrayLike, theta3: ArrayLike) -> np.nda
     theta3 = real_array("theta3", theta3, "finite real angles (radians)")
     c2 = np.cos(theta2)
     c3, s3 = np.cos(theta3), np.sin(theta3)
+    if m.r3 != 0.0:
+        A = m.d3 + m.d4 * c3
+        return m.d4 * (A * s3 + (A * c2 + m.r3 * np.sin(theta2)) * (m.d3 * s3 - m.r2 * c3))
     return m.d4 * (m.d3 + m.d4 * c3) * (s3 + c2 * (m.d3 * s3 - m.r2 * c3))
 
 
@@ -226,7 +263,8 @@ def quartic_m(m: Manipulator, R: ArrayLike, Z: ArrayLike) -> tuple:
 
     ``m5 cos^2 + m4 sin^2 + m3 cos sin + m2 cos + m1 sin + m0 = 0`` in
     ``theta3``, with ``R = x^2 + y^2 + z^2``, ``Z = z^2`` and
-    ``L = d3^2 + d4^2 + r2^2``.  The paper prints ``m2`` twice in (3) (the
+    ``L = d3^2 + d4^2 + r2^2`` (``+ r3^2`` with an offset ``r3``: it is the
+    only place where ``r3`` enters).  The paper prints ``m2`` twice in (3) (the
     ``sin theta3`` term is ``m1``) and ``m3 = 2 r2 d3 d4``; the derivation
     gives ``m3 = 2 r2 d3 d4^2`` (see the Problem-formulation chapter).
 
@@ -240,6 +278,8 @@ def quartic_m(m: Manipulator, R: ArrayLike, Z: ArrayLike) -> tuple:
     Z = np.asarray(Z, dtype=float)
     d3, d4, r2 = m.d3, m.d4, m.r2
     L = d3 * d3 + d4 * d4 + r2 * r2
+    if m.r3 != 0.0:
+        L = L + m.r3 * m.r3
     m0 = -(R - Z) + r2 * r2 + (R + 1.0 - L) ** 2 / 4.0
     m1 = (L - R + 1.0) * d4 * r2
     m2 = (L - R - 1.0) * d4 * d3

@@ -13,7 +13,7 @@ import numpy as np
 
 from .tolerances import SUPPORTED_MAX, SUPPORTED_MIN
 
-__all__ = ["validate_length", "check_instance", "real_array", "positive_array", "check_shape",
+__all__ = ["validate_length", "validate_offset", "check_instance", "real_array", "positive_array", "check_shape",
            "check_supported", "validate_tolerance", "supported_range_message", "SUPPORTED_MIN", "SUPPORTED_MAX"]
 
 
@@ -55,6 +55,37 @@ def validate_length(name: str, value: object) -> float:
     if v <= 0.0:
         raise ValueError(f"{allowed}; got {v!r}")
     return v
+
+
+def validate_offset(name: str, value: object) -> float:
+    """Return ``value`` as a float after checking it is a finite real number.
+
+    For the offset ``r3`` (a signed length along the last joint axis, divided
+    by ``d2``): any finite real, zero included.  ``-0.0`` is returned as
+    ``0.0`` so that ``r3 = -0.0`` is the paper's family exactly.
+
+    Raises
+    ------
+    ValueError
+        If ``value`` is a bool, not a real number, NaN or infinite.  The
+        message names the parameter and the allowed range.
+
+    Examples
+    --------
+    >>> validate_offset("r3", -0.25)
+    -0.25
+    >>> validate_offset("r3", float("nan"))
+    Traceback (most recent call last):
+    ...
+    ValueError: r3 must be a finite real number (a signed offset divided by d2; 0 is the paper's family); got nan
+    """
+    allowed = f"{name} must be a finite real number (a signed offset divided by d2; 0 is the paper's family)"
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise ValueError(f"{allowed}; got {_describe(value)}")
+    v = float(value)
+    if not math.isfinite(v):
+        raise ValueError(f"{allowed}; got {v!r}")
+    return v + 0.0  # -0.0 -> 0.0
 
 
 def check_instance(name: str, value: object, cls: type, what: str) -> None:
