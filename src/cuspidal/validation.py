@@ -196,7 +196,7 @@ def check_supported(name: str, value: object) -> None:
     >>> try:
     ...     check_supported("d4", 1e20)
     ... except ValueError as exc:
-    ...     print(str(exc)[:50])
+    ...     print(str(exc)[:49])
     d4 must be in the supported range [1e-05, 100000]
     """
     arr = np.asarray(value, dtype=float)
