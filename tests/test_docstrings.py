@@ -1,0 +1,34 @@
+"""The worked examples in the library's docstrings run and print what they say.
+
+Every module of the package is imported and its doctests (numpydoc
+``Examples`` sections) are run; a docstring example whose printed value no
+longer matches the code fails here.
+"""
+from __future__ import annotations
+
+import doctest
+import importlib
+import pkgutil
+
+import pytest
+
+import cuspidal
+
+MODULES = sorted(m.name for m in pkgutil.walk_packages(cuspidal.__path__, "cuspidal.")
+                 if not m.name.endswith("__main__"))
+
+
+def test_modules_found():
+    # the walk sees the whole package, sub-packages included
+    assert "cuspidal.kinematics" in MODULES and "cuspidal.cad.locate" in MODULES
+
+
+@pytest.mark.parametrize("name", MODULES)
+def test_docstring_examples(name):
+    module = importlib.import_module(name)
+    finder = doctest.DocTestFinder(exclude_empty=True)
+    runner = doctest.DocTestRunner(optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE)
+    for test in finder.find(module, name, globs=dict(vars(module))):
+        runner.run(test)
+    result = runner.summarize(verbose=False)
+    assert result.failed == 0, f"{result.failed} of {result.attempted} docstring examples of {name} failed"
