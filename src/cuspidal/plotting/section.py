@@ -276,13 +276,7 @@ def plot_section(m: Manipulator, ax: Axes | None = None, *, label_regions: bool 
         The inset, if any, is ``ax.cuspidal_inset``.
     """
     ax = _get_ax(ax)
-    box = auto_inset(m) if isinstance(inset, str) and inset == "auto" else inset
-    if isinstance(box, str):
-        raise ValueError(f"inset must be None, 'auto' or (rho0, rho1, z0, z1); got {inset!r}")
-    if box is not None:
-        box = tuple(float(v) for v in box)
-        if len(box) != 4 or not (box[0] < box[1] and box[2] < box[3]):
-            raise ValueError(f"inset must be (rho0, rho1, z0, z1) with rho0 < rho1, z0 < z1; got {inset!r}")
+    box = _inset_box(m, inset)
     pts = np.concatenate(_computed(m, "curves"))
     size = float(max(np.ptp(pts[:, 0]), np.ptp(pts[:, 1])))
     pad = 0.1 * size
@@ -306,25 +300,41 @@ def plot_section(m: Manipulator, ax: Axes | None = None, *, label_regions: bool 
                 raise ValueError(f"inset_bounds must be 'auto' or (x0, y0, width, height); "
                                  f"got {inset_bounds!r}")
             inset_bounds = _choose_inset_bounds(pts, (x0, x1, y0, y1), box)
-        ins = ax.inset_axes(inset_bounds)
-        _draw_section(m, ins, label_regions=label_regions, mark_cusps=mark_cusps,
-                      mark_nodes=mark_nodes, box=box, fontsize=9,
-                      span=max(box[1] - box[0], box[3] - box[2]))
-        ins.set_xlim(box[0], box[1])
-        ins.set_ylim(box[2], box[3])
-        ins.axhline(0.0, color="0.8", linewidth=0.6, zorder=1)
-        ins.tick_params(labelsize=8)
-        ins.xaxis.set_major_locator(MaxNLocator(3))
-        ins.yaxis.set_major_locator(MaxNLocator(3))
-        ins.xaxis.set_major_formatter(FuncFormatter(_tick_text(box[1] - box[0])))
-        ins.yaxis.set_major_formatter(FuncFormatter(_tick_text(box[3] - box[2])))
-        ins.set_facecolor("white")
-        ax.indicate_inset_zoom(ins, edgecolor="0.3")
-        ax.cuspidal_inset = ins
+        ax.cuspidal_inset = _draw_inset(m, ax, box, inset_bounds, label_regions=label_regions,
+                                        mark_cusps=mark_cusps, mark_nodes=mark_nodes)
     if legend:
         ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.13),
                   ncol=2, fontsize=9, frameon=False)
     return ax
+
+
+def _inset_box(m: Manipulator, inset) -> tuple[float, float, float, float] | None:
+    """The zoom box of :func:`plot_section` from its ``inset`` argument, checked."""
+    box = auto_inset(m) if isinstance(inset, str) and inset == "auto" else inset
+    if isinstance(box, str):
+        raise ValueError(f"inset must be None, 'auto' or (rho0, rho1, z0, z1); got {inset!r}")
+    if box is not None:
+        box = tuple(float(v) for v in box)
+        if len(box) != 4 or not (box[0] < box[1] and box[2] < box[3]):
+            raise ValueError(f"inset must be (rho0, rho1, z0, z1) with rho0 < rho1, z0 < z1; got {inset!r}")
+    return box
+
+
+def _draw_inset(m: Manipulator, ax, box, bounds, **marks):
+    """Draw the zoom inset of ``box`` at ``bounds`` (axes fraction) of ``ax``; return it."""
+    ins = ax.inset_axes(bounds)
+    _draw_section(m, ins, box=box, fontsize=9, span=max(box[1] - box[0], box[3] - box[2]), **marks)
+    ins.set_xlim(box[0], box[1])
+    ins.set_ylim(box[2], box[3])
+    ins.axhline(0.0, color="0.8", linewidth=0.6, zorder=1)
+    ins.tick_params(labelsize=8)
+    ins.xaxis.set_major_locator(MaxNLocator(3))
+    ins.yaxis.set_major_locator(MaxNLocator(3))
+    ins.xaxis.set_major_formatter(FuncFormatter(_tick_text(box[1] - box[0])))
+    ins.yaxis.set_major_formatter(FuncFormatter(_tick_text(box[3] - box[2])))
+    ins.set_facecolor("white")
+    ax.indicate_inset_zoom(ins, edgecolor="0.3")
+    return ins
 
 
 def param_text(m: Manipulator) -> str:
