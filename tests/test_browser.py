@@ -226,32 +226,13 @@ def _layout(page: Path, cache: dict) -> dict:
     return cache[page]
 
 
-# Known layout defects, open in issue 12 (measured by this test on a fresh clone):
-# two display equations of chapter 3 (684 and 723 px in a 676 px column), one
-# HTML table of chapter 4 (685 > 654 px), the topology-domain table of chapter
-# 9 (723 px) and the explorer's classification table, which sits in the
-# explorer's full-width panel (chapter 10).  Strict: a page that gets fixed
-# fails here until it is taken off these lists.
-KNOWN_SCROLL = {"03_problem_formulation", "04_analysis", "09_after_the_paper"}
-KNOWN_WIDE_TABLE = {"09_after_the_paper", "10_explorer"}
-
-
-def _known(stem: str, known: set[str]) -> list:
-    reason = "known layout defect, open in issue 12"
-    return [pytest.mark.xfail(strict=True, reason=reason)] if stem in known else []
-
-
-def _pages(known: set[str]) -> list:
-    return [pytest.param(stem, required, marks=_known(stem, known)) for stem, required in ALL_PAGES]
-
-
-@pytest.mark.parametrize("stem,required", _pages(KNOWN_SCROLL))
+@pytest.mark.parametrize("stem,required", ALL_PAGES)
 def test_no_output_scrolls_sideways(html_dir, repo_root, layout_cache, stem, required):
     report = _layout(_page(html_dir, repo_root, stem, required), layout_cache)
     assert not report["scroll"], f"{stem}: outputs that scroll sideways:\n  " + "\n  ".join(report["scroll"])
 
 
-@pytest.mark.parametrize("stem,required", _pages(KNOWN_WIDE_TABLE))
+@pytest.mark.parametrize("stem,required", ALL_PAGES)
 def test_every_table_fits_the_column(html_dir, repo_root, layout_cache, stem, required):
     report = _layout(_page(html_dir, repo_root, stem, required), layout_cache)
     assert not report["tables"], f"{stem}: tables wider than the column:\n  " + "\n  ".join(report["tables"])

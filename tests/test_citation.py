@@ -150,6 +150,70 @@ def test_short_caption_drops_the_download_links():
     assert len(cuspidal_cite.short_caption(long)) <= cuspidal_cite.SHORT_CAPTION_CHARS + 2
 
 
+# --- the paper's tables: found by their anchors ----------------------------------------
+def _table_directive_names(nb_path):
+    """The ``:name:`` of every ``{table}`` directive in the Markdown outputs of a notebook."""
+    names = []
+    for cell in json.loads(nb_path.read_text())["cells"]:
+        for out in cell.get("outputs", []):
+            md = out.get("data", {}).get("text/markdown", "")
+            md = "".join(md) if isinstance(md, list) else md
+            names += re.findall(r"^`{3,}\{table\}[^\n]*\n:name: (\S+)$", md, flags=re.M)
+    return names
+
+
+@pytest.mark.parametrize("spec", cuspidal_cite.TABLES, ids=lambda t: t.name)
+def test_each_paper_table_has_its_anchor_in_the_notebook(repo_root, spec):
+    """The committed notebook of the page shows the table once, in a {table}
+    directive named by the table's stable name (the anchor the extension needs)."""
+    nb = repo_root / f"{spec.docname}.ipynb"
+    assert nb.is_file(), f"{spec.name}: no notebook {nb}"
+    names = _table_directive_names(nb)
+    assert names.count(spec.name) == 1, (
+        f"{spec.name}: {names.count(spec.name)} {{table}} directives with ':name: {spec.name}' in "
+        f"{nb.name} (its anchors: {names})")
+    assert cuspidal_cite.paper_element(spec.name) == f"Table {spec.name.split('-')[1]}"
+
+
+def test_every_table_anchor_of_the_notebooks_is_cited(repo_root):
+    """A paper's table (``tbl-<n>-...``) named in a notebook is listed in TABLES."""
+    listed = {(t.docname, t.name) for t in cuspidal_cite.TABLES}
+    for nb in sorted((repo_root / "book").glob("*.ipynb")):
+        for name in _table_directive_names(nb):
+            if cuspidal_cite.paper_element(name):
+                assert (f"book/{nb.stem}", name) in listed, f"{nb.name}: {name} is not in TABLES"
+
+
+def _doctree_with(node_cls, ids):
+    from docutils import nodes
+    from docutils.frontend import get_default_settings
+    from docutils.parsers.rst import Parser
+    from docutils.utils import new_document
+
+    doc = new_document("test", get_default_settings(Parser))
+    section = nodes.section(ids=["s"])
+    section += nodes.title("", "A page")
+    section += node_cls("", ids=list(ids))
+    doc += section
+    return doc
+
+
+def test_extension_reports_a_missing_or_wrong_anchor():
+    """The extension's check (a warning, fatal under -W) fails on a page
+    without the anchor, or with the anchor on something that is not a table."""
+    from docutils import nodes
+
+    spec = cuspidal_cite.TABLES[0]
+    others = [t.name for t in cuspidal_cite.TABLES if t.docname == spec.docname]
+    assert cuspidal_cite.missing_tables(_doctree_with(nodes.table, others), spec.docname) == []
+    gone = cuspidal_cite.missing_tables(
+        _doctree_with(nodes.table, [n for n in others if n != spec.name]), spec.docname)
+    assert len(gone) == 1 and spec.name in gone[0] and "not found" in gone[0]
+    wrong = cuspidal_cite.missing_tables(_doctree_with(nodes.paragraph, others), spec.docname)
+    assert len(wrong) == len(others) and all("not a table" in w for w in wrong)
+    assert cuspidal_cite.missing_tables(_doctree_with(nodes.table, []), "book/no_such_page") == []
+
+
 # --- the built HTML (after `make book`) ----------------------------------------------
 def _html(repo_root, stem):
     path = repo_root / "_build" / "html" / "book" / f"{stem}.html"

@@ -68,3 +68,18 @@ def test_table4_markdown_has_every_row_and_marks_cells():
         assert line.startswith(f"| ({p['fig']}) | {p['cell']}")
         if p["cell"] != rows[p["fig"]]["cell"]:
             assert f"**{rows[p['fig']]['cell']}**" in line
+
+
+def test_named_table_wraps_one_table_in_a_named_directive():
+    t = report.markdown_table(["a", "b"], [[1, 2]])
+    out = report.named_table("tbl-4-examples", "The caption", t)
+    lines = out.splitlines()
+    assert lines[0] == "````{table} The caption" and lines[1] == ":name: tbl-4-examples"
+    assert lines[2] == "" and "\n".join(lines[3:-1]) == t and lines[-1] == "````"
+    for bad in ("tbl-", "Tbl-4", "fig-4-x", "tbl-4 x", "tbl-4--x"):
+        with pytest.raises(ValueError, match="name"):
+            report.named_table(bad, "c", t)
+    with pytest.raises(ValueError, match="caption"):
+        report.named_table("tbl-x", "two\nlines", t)
+    with pytest.raises(TypeError, match="table"):
+        report.named_table("tbl-x", "c", "not a table")

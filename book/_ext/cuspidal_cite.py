@@ -19,10 +19,12 @@ Which paper element a label reproduces is read from the label itself:
 ``tbl-4-...`` its Table 4; a ``fig-`` label without a number after ``fig-``
 (``fig-atlas-r2-cusps``) is a figure of the book's own.
 
-The paper's tables are displayed by notebook cells without labels; `TABLES`
-names them and says how to find each one (the extension gives Tables 1-3 a
-caption, so that they are numbered). A table that is not found is a warning,
-so the ``-W`` build fails instead of silently losing a citation.
+The paper's tables are displayed by notebook cells as Markdown outputs, each
+in a MyST ``{table}`` directive with a caption and a ``:name:`` (written by
+``cuspidal.report.named_table``): the name is the table's stable anchor.
+`TABLES` lists the names that must exist and on which page. A name that is
+not found there, or that names something other than a table, is a warning, so
+the ``-W`` build fails instead of silently losing a citation.
 
 In the PDF every displayed equation is numbered.
 """
@@ -58,28 +60,22 @@ SHORT_CAPTION_CHARS = 110
 
 @dataclass(frozen=True)
 class TableSpec:
-    """A table of the paper as the book displays it (a notebook output without a label)."""
+    """A table of the paper as the book displays it, found by its anchor."""
 
-    name: str        # stable name, ``tbl-<paper number>-...``
+    name: str        # stable name, ``tbl-<paper number>-...``: the ``:name:`` of its {table} directive
     docname: str     # the page that shows it
-    title: str       # what it is (plain text)
-    paragraph: str   # the table node follows a paragraph starting with this, or
-    section: str     # the first cell output of the section whose title starts with this
+    title: str       # what it is (plain text), the description of its citation
 
 
 TABLES = (
     TableSpec("tbl-1-cells-0-cusps", "book/04_analysis",
-              "Cells with 0 cusp points, rebuilt from the computation",
-              paragraph="Cells with 0 cusp points", section=""),
+              "Cells with 0 cusp points, printed and recomputed"),
     TableSpec("tbl-2-cells-2-cusps", "book/04_analysis",
-              "Cells with 2 cusp points, rebuilt from the computation",
-              paragraph="Cells with 2 cusp points", section=""),
+              "Cells with 2 cusp points, printed and recomputed"),
     TableSpec("tbl-3-cells-4-cusps", "book/04_analysis",
-              "Cells with 4 cusp points, rebuilt from the computation",
-              paragraph="Cells with 4 cusp points", section=""),
+              "Cells with 4 cusp points, printed and recomputed"),
     TableSpec("tbl-4-examples", "book/05_examples",
-              "The eight example manipulators, printed and recomputed",
-              paragraph="", section="Table 4"),
+              "The eight example manipulators, printed and recomputed"),
 )
 
 
@@ -306,26 +302,27 @@ def _front_line(app: Sphinx, docname: str) -> nodes.Node:
     return [para, html]
 
 
-def _find_table(doctree, spec: TableSpec):
-    """The node showing the table `spec` in `doctree`, or None."""
-    if spec.paragraph:
-        for table in doctree.findall(nodes.table):
-            parent = table.parent
-            i = parent.index(table)
-            if i > 0 and isinstance(parent[i - 1], nodes.paragraph) \
-                    and parent[i - 1].astext().startswith(spec.paragraph):
-                return table
-        return None
-    for sec in doctree.findall(nodes.section):
-        if sec[0].astext().startswith(spec.section):
-            for table in sec.findall(nodes.table):   # a Markdown table output
-                return table
-            for block in sec.findall(nodes.literal_block):   # or a text output
-                if "output" in " ".join(block.get("classes", [])) or \
-                        "cell_output" in " ".join(block.parent.get("classes", [])):
-                    return block
-            return None
+def find_anchor(doctree, name: str):
+    """The element of `doctree` whose anchor (HTML id, LaTeX label) is `name`, or None."""
+    for node in doctree.findall(nodes.Element):
+        if name in node.get("ids", ()):
+            return node
     return None
+
+
+def missing_tables(doctree, docname: str) -> list[str]:
+    """Why each table of `TABLES` on page `docname` cannot be cited (empty: all found)."""
+    out = []
+    for spec in TABLES:
+        if spec.docname != docname:
+            continue
+        node = find_anchor(doctree, spec.name)
+        if node is None:
+            out.append(f"table {spec.name} (paper {paper_element(spec.name)}) not found in {docname}: "
+                       f"no element with this anchor (the :name: of its {{table}} directive)")
+        elif not isinstance(node, nodes.table):
+            out.append(f"{spec.name} in {docname} names a {type(node).__name__}, not a table")
+    return out
 
 
 def on_doctree_read(app: Sphinx, doctree) -> None:
@@ -351,21 +348,12 @@ def on_doctree_read(app: Sphinx, doctree) -> None:
         kind = "figure" if isinstance(node, nodes.figure) else "table"
         found.append((node, cite(names[0], kind, desc)))
 
-    for spec in TABLES:
-        if spec.docname != docname:
-            continue
-        node = _find_table(doctree, spec)
-        if node is None:
-            logger.warning(f"cuspidal_cite: table {spec.name} (paper {paper_element(spec.name)}) "
-                           f"not found in {docname}; update TABLES in book/_ext/cuspidal_cite.py",
-                           location=docname)
-            continue
-        node["ids"].append(spec.name)   # the anchor (HTML id, LaTeX label) of the table
-        if isinstance(node, nodes.table) and not any(isinstance(c, nodes.title) for c in node):
-            # a caption, so that the table is numbered like the figures ("Book table 3.1")
-            node.insert(0, nodes.title("", f"Reproduction of the paper's {paper_element(spec.name)}: "
-                                           f"{spec.title[0].lower()}{spec.title[1:]}"))
-        found.append((node, cite(spec.name, "table", spec.title)))
+    for problem in missing_tables(doctree, docname):
+        logger.warning(f"cuspidal_cite: {problem}; see TABLES in book/_ext/cuspidal_cite.py",
+                       location=docname)
+    titles = {spec.name: spec.title for spec in TABLES if spec.docname == docname}
+    found = [(node, cite(c.name, c.kind, titles[c.name])) if c.name in titles else (node, c)
+             for node, c in found]
 
     for node, c in found:
         block = cite_this("", *_cite_block(c))
@@ -465,4 +453,4 @@ def setup(app: Sphinx):
     app.connect("build-finished", on_build_finished)
     app.add_css_file("cuspidal_cite.css")
     return {"version": "1", "parallel_read_safe": True, "parallel_write_safe": True,
-            "env_version": 1}
+            "env_version": 2}

@@ -131,7 +131,9 @@
     this.jointDiv = el("div", { "class": "cx-plot", id: "cx-joint" });
     this.secDiv = el("div", { "class": "cx-plot", id: "cx-section" });
     this.info = el("div", { "class": "cx-info", id: "cx-info" });
-    grid.appendChild(this.mapDiv); grid.appendChild(this.info);
+    // the classification (a table) in the left column, inside the text column
+    // of the page; the map beside it may reach into the margin (full width)
+    grid.appendChild(this.info); grid.appendChild(this.mapDiv);
     grid.appendChild(this.jointDiv); grid.appendChild(this.secDiv);
     r.appendChild(grid);
   };

@@ -10,12 +10,13 @@ computes a property.
 """
 from __future__ import annotations
 
+import re
 from typing import Iterable, Mapping, Sequence
 
 from .comparison import Reason
 
 __all__ = [
-    "ERRATA", "erratum_number", "erratum_ref", "markdown_table", "cell_text",
+    "ERRATA", "erratum_number", "erratum_ref", "markdown_table", "named_table", "cell_text",
     "table4_markdown", "PAPER_TABLES", "tables_1_to_3_markdown", "rounding_box_markdown",
 ]
 
@@ -58,6 +59,50 @@ def markdown_table(headers: Sequence[str], rows: Iterable[Sequence[object]]) -> 
              "| " + " | ".join("---" for _ in headers) + " |"]
     lines += ["| " + " | ".join(_escape(v) for v in r) + " |" for r in rows]
     return "\n".join(lines)
+
+
+_TABLE_NAME = re.compile(r"tbl-[a-z0-9]+(?:-[a-z0-9]+)*")
+
+
+def named_table(name: str, caption: str, table: str) -> str:
+    """A Markdown table in a MyST ``{table}`` directive: numbered, with a caption and an anchor.
+
+    Parameters
+    ----------
+    name : str
+        The stable name of the table, ``tbl-<words>`` (lower case, digits and
+        hyphens): its anchor in the HTML and the PDF, and the name by which the
+        book's Sphinx extension (``book/_ext/cuspidal_cite.py``) finds the
+        paper's tables to give each a "Cite this" block.
+    caption : str
+        The caption (MyST Markdown, on one line).
+    table : str
+        One Markdown table, as :func:`markdown_table` writes it.
+
+    Returns
+    -------
+    str
+        MyST Markdown for :class:`IPython.display.Markdown`.
+
+    Examples
+    --------
+    >>> print(named_table("tbl-x", "A caption", "| a |\\n| --- |\\n| 1 |"))
+    ````{table} A caption
+    :name: tbl-x
+    <BLANKLINE>
+    | a |
+    | --- |
+    | 1 |
+    ````
+    """
+    if not isinstance(name, str) or not _TABLE_NAME.fullmatch(name):
+        raise ValueError(f"name must be 'tbl-' and lower-case words joined by hyphens; got {name!r}")
+    if not isinstance(caption, str) or not caption.strip() or "\n" in caption:
+        raise ValueError(f"caption must be a non-empty line of text; got {caption!r}")
+    body = table.strip() if isinstance(table, str) else ""
+    if not body.startswith("|") or "````" in body:
+        raise TypeError("table must be one Markdown table (lines starting with '|')")
+    return f"````{{table}} {caption.strip()}\n:name: {name}\n\n{body}\n````"
 
 
 def cell_text(printed: object, computed: object, slug: str | None = None) -> str:
