@@ -6,8 +6,9 @@ prove that the page needs no network: MathJax must have typeset the equations
 (`mjx-container` elements, no raw `\\(` delimiters left in the text), every
 `<img>` must exist on disk, and no script, stylesheet, font or image may come
 from another host. On every page of `_toc.yml`, no output block may scroll
-sideways and every table must fit the content column (measured in the page by
-a script, at the window width of the screenshots). Screenshots of every page
+sideways, every table must fit the content column and every displayed equation
+(of the text or of an output) must fit its box (measured in the page by a
+script, at the window width of the screenshots). Screenshots of every page
 go to `_build/screenshots/` for a person to look at.
 """
 
@@ -160,13 +161,14 @@ def test_screenshot(html_dir, repo_root, stem, required):
 # --- layout: nothing overflows the content column ------------------------------------
 
 #: Appended to a copy of a page: once MathJax has typeset it, lists every output
-#: element that scrolls sideways and every table wider than the content column
-#: (or scrolling in its container), as JSON in <pre id="layout-report">.
+#: element that scrolls sideways, every table wider than the content column
+#: (or scrolling in its container) and every displayed equation that does not
+#: fit its box and the column, as JSON in <pre id="layout-report">.
 LAYOUT_SCRIPT = """
 <script>
 window.addEventListener("load", function () {
   function report() {
-    var out = {scroll: [], tables: []};
+    var out = {scroll: [], tables: [], math: []};
     var article = document.querySelector("article.bd-article") || document.body;
     var right = article.getBoundingClientRect().right;
     var describe = function (el) {
@@ -185,6 +187,17 @@ window.addEventListener("load", function () {
       if (r.width > 0 && (r.right > right + 1 || (box && box.scrollWidth > box.clientWidth + 1))) {
         out.tables.push("table " + Math.round(r.width) + " px, column ends at " + Math.round(right)
           + ": " + t.textContent.trim().slice(0, 70));
+      }
+    });
+    // displayed equations anywhere in the text (Markdown cells too): the typeset
+    // formula must lie inside its box and the content column, nothing clipped or scrolled
+    article.querySelectorAll('mjx-container[display="true"]').forEach(function (el) {
+      var math = el.querySelector("mjx-math") || el;
+      var r = math.getBoundingClientRect(), box = el.parentElement.getBoundingClientRect();
+      if (r.width > 0 && (r.right > Math.min(right, box.right) + 1 || r.left < box.left - 1
+                          || el.scrollWidth > el.clientWidth + 1)) {
+        out.math.push("equation " + Math.round(r.width) + " px in a box of " + Math.round(box.width)
+          + " px: " + el.textContent.trim().slice(0, 70));
       }
     });
     var pre = document.createElement("pre");
@@ -236,3 +249,10 @@ def test_no_output_scrolls_sideways(html_dir, repo_root, layout_cache, stem, req
 def test_every_table_fits_the_column(html_dir, repo_root, layout_cache, stem, required):
     report = _layout(_page(html_dir, repo_root, stem, required), layout_cache)
     assert not report["tables"], f"{stem}: tables wider than the column:\n  " + "\n  ".join(report["tables"])
+
+
+@pytest.mark.parametrize("stem,required", ALL_PAGES)
+def test_every_equation_fits_the_column(html_dir, repo_root, layout_cache, stem, required):
+    """Displayed equations of the text (Markdown cells) as well as of the outputs."""
+    report = _layout(_page(html_dir, repo_root, stem, required), layout_cache)
+    assert not report["math"], f"{stem}: equations wider than the column:\n  " + "\n  ".join(report["math"])

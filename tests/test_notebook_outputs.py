@@ -120,3 +120,31 @@ def test_the_checker_finds_each_kind_of_wall():
     assert not problems(_nb([_stream("x\n" * 40)], tags=["hide-output"]))
     fig = {"output_type": "display_data", "data": {"image/png": "", "text/plain": "<Figure (x**2)>"}}
     assert not problems(_nb([fig]))
+
+
+#: control characters that a lost backslash leaves in a source (``"\t"`` of
+#: ``\times``, ``"\b"`` of ``\beta``, ``"\f"`` of ``\frac``, ``"\r"`` of ``\rho``)
+CONTROL = re.compile(r"[\x00-\x09\x0b-\x1f\x7f]")
+
+
+def stray_controls(nb: dict) -> list[str]:
+    """``cell <n>: <context>`` for every control character in a Markdown cell."""
+    out = []
+    for n, cell in enumerate(nb["cells"]):
+        src = _text(cell.get("source", ""))
+        if cell["cell_type"] == "markdown":
+            for m in CONTROL.finditer(src):
+                out.append(f"cell {n}: {src[max(m.start() - 20, 0):m.end() + 20]!r}")
+    return out
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
+def test_no_control_characters_in_the_text(path):
+    found = stray_controls(json.loads(path.read_text(encoding="utf-8")))
+    assert not found, f"{path.name}: control characters (a lost backslash?):\n  " + "\n  ".join(found)
+
+
+def test_the_control_character_check():
+    md = lambda s: {"cells": [{"cell_type": "markdown", "source": s}]}  # noqa: E731
+    assert stray_controls(md("($2\times10^4$)")) and stray_controls(md("$\frac{1}{2}$"))
+    assert not stray_controls(md("($2\\times10^4$)\n\nnext paragraph"))
