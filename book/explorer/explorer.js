@@ -225,7 +225,7 @@
       margin: { l: 50, r: 10, t: 40, b: 40 }, height: 430,
       xaxis: { title: { text: "r2" }, range: [0, this.index.r2_max] },
       yaxis: { title: { text: "d4" }, range: [0, this.index.d4_max] },
-      legend: { font: { size: 9 }, orientation: "h", y: -0.18 }, hovermode: "closest"
+      legend: { font: { size: 9 }, orientation: "h", y: -0.24, yanchor: "top" }, hovermode: "closest"
     };
     P.react(this.mapDiv, traces, layout, CFG);
     if (!this.mapBound) {
@@ -266,7 +266,7 @@
     P.react(this.jointDiv, jt, {
       title: { text: "joint space (θ2, θ3)", font: { size: 13 }, x: 0.01, xanchor: "left" }, height: 430,
       margin: { l: 50, r: 10, t: 40, b: 40 }, showlegend: true,
-      legend: { font: { size: 9 }, orientation: "h", y: -0.15 },
+      legend: { font: { size: 9 }, orientation: "h", y: -0.22, yanchor: "top" },
       xaxis: Object.assign({ range: [-PI, PI], title: { text: "θ2" }, constrain: "domain" }, piTicks),
       yaxis: Object.assign({ range: [-PI, PI], title: { text: "θ3" }, scaleanchor: "x", constrain: "domain" }, piTicks)
     }, CFG);
@@ -294,7 +294,7 @@
     P.react(this.secDiv, st, {
       title: { text: "workspace section (ρ, z)", font: { size: 13 }, x: 0.01, xanchor: "left" }, height: 430,
       margin: { l: 50, r: 10, t: 40, b: 40 },
-      legend: { font: { size: 9 }, orientation: "h", y: -0.15 },
+      legend: { font: { size: 9 }, orientation: "h", y: -0.22, yanchor: "top" },
       xaxis: { title: { text: "ρ" }, rangemode: "tozero", constrain: "domain" },
       yaxis: { title: { text: "z" }, scaleanchor: "x", constrain: "domain" }
     }, CFG);
