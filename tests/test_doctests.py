@@ -9,6 +9,7 @@ MODULES = [
     "cuspidal.validation",
     "cuspidal.kinematics",
     "cuspidal.singularities",
+    "cuspidal.offset",
     "cuspidal.cusps",
     "cuspidal.ik",
     "cuspidal.nodes",

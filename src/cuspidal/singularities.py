@@ -19,6 +19,15 @@ determinant factorises (see :func:`cuspidal.kinematics.det_jacobian`) as::
 The images of the ``F2`` curves in the half-plane section
 ``(rho, z) = (sqrt(x^2 + y^2), z)`` are the critical-value curves.  On them
 ``cos theta2 = -s3 / (d3 s3 - r2 c3)``.
+
+With an offset ``r3 != 0`` the factor ``F1`` is gone and the singular set is
+made of the closed curves of :mod:`cuspidal.offset` (factor ``'arc'``, and
+``'line'`` on the degenerate family ``d4^2 = d3^2 + r2^2``):
+:func:`singular_curves`, :func:`critical_curves`, :func:`crossing_points`,
+:func:`is_generic`, :func:`f1_points` and :func:`homotopy_class` handle it;
+the ``F1``/``F2`` formulas (:func:`f2_theta3`, :func:`f1_theta3`,
+:func:`f2_cos_theta2`, :func:`arc_point`) refuse it (their ``r3 != 0``
+counterparts are in :mod:`cuspidal.offset`).
 """
 from __future__ import annotations
 
@@ -28,6 +37,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
+from . import offset
 from .kinematics import Manipulator, check_manipulator
 from .numerics import TWO_PI, wrap
 
@@ -61,12 +71,27 @@ def f2_theta3(m: Manipulator, theta2: ArrayLike, branch: int = 0) -> np.ndarray:
     branch : int
         0 or 1.
     """
+    _refuse_offset(m, "f2_theta3")
     c2 = np.cos(theta2)
     return np.arctan2(m.r2 * c2, 1.0 + m.d3 * c2) + branch * np.pi
 
 
+def _refuse_offset(m: Manipulator, name: str) -> None:
+    """Raise :class:`ValueError` for ``r3 != 0`` in a formula of the paper's family."""
+    if m.r3 != 0.0:
+        raise ValueError(f"{name} is a formula of the paper's family r3 = 0 (factors F1, F2); "
+                         f"{m!r} has r3 != 0: use cuspidal.offset (the singular arcs)")
+
+
 def f1_theta3(m: Manipulator) -> np.ndarray:
-    """The values of ``theta3`` of the ``F1 = 0`` lines (empty if ``d4 < d3``)."""
+    """The values of ``theta3`` of the ``F1 = 0`` lines (empty if ``d4 < d3``).
+
+    Raises
+    ------
+    ValueError
+        If ``m.r3 != 0`` (no ``F1`` line then).
+    """
+    _refuse_offset(m, "f1_theta3")
     if m.d4 < m.d3:
         return np.empty(0)
     if m.d4 == m.d3:
@@ -82,7 +107,9 @@ class SingularCurve:
     Attributes
     ----------
     factor : str
-        ``'F1'`` or ``'F2'``.
+        ``'F1'`` or ``'F2'``; with an offset ``r3 != 0``, ``'arc'`` (a
+        :class:`cuspidal.offset.SingularArc`) or ``'line'`` (the singular
+        line of the degenerate family ``d4^2 = d3^2 + r2^2``).
     branch : int
         Index of the curve within its factor.
     theta : ndarray, shape (n, 2)
@@ -194,6 +221,11 @@ def singular_curves(m: Manipulator, n: int = 721) -> list[SingularCurve]:
     ``n`` points per curve over ``theta2 in [-pi, pi]``.  Returns the two
     ``F2`` curves, then the ``F1`` lines (none if ``d4 < d3``).
 
+    With an offset ``r3 != 0``: one curve per arc of
+    :func:`cuspidal.offset.singular_arcs` (factor ``'arc'``, ``n`` points
+    for odd ``n``: ``(n + 1) // 2`` per half), then the singular line of the
+    degenerate family ``d4^2 = d3^2 + r2^2`` if any (factor ``'line'``).
+
     Parameters
     ----------
     m : Manipulator
@@ -202,6 +234,8 @@ def singular_curves(m: Manipulator, n: int = 721) -> list[SingularCurve]:
     """
     check_manipulator(m)
     _check_points(n)
+    if m.r3 != 0.0:
+        return _offset_curves(m, n)
     th2 = np.linspace(-np.pi, np.pi, n)
     curves = []
     for k in (0, 1):
@@ -209,6 +243,21 @@ def singular_curves(m: Manipulator, n: int = 721) -> list[SingularCurve]:
         curves.append(SingularCurve("F2", k, np.column_stack([th2, th3])))
     for k, a in enumerate(f1_theta3(m)):
         curves.append(SingularCurve("F1", k, np.column_stack([th2, np.full(n, a)])))
+    return curves
+
+
+def _line_polyline(m: Manipulator, theta3: float, n: int) -> np.ndarray:
+    """The singular line ``theta3 = const`` as a closed polyline (``theta2`` once round)."""
+    psi = np.linspace(-np.pi, np.pi, n)
+    return np.column_stack([psi + offset.arm_angle(m, theta3), np.full(n, theta3)])
+
+
+def _offset_curves(m: Manipulator, n: int) -> list[SingularCurve]:
+    half = (n + 1) // 2
+    curves = [SingularCurve("arc", k, offset.arc_polyline(m, arc, half))
+              for k, arc in enumerate(offset.singular_arcs(m))]
+    curves += [SingularCurve("line", k, _line_polyline(m, a, n))
+               for k, a in enumerate(offset.singular_line(m))]
     return curves
 
 
@@ -230,7 +279,13 @@ def f2_cos_theta2(m: Manipulator, theta3: float) -> float | None:
     -------
     float or None
         None when the denominator vanishes (no point of F2 at that height).
+
+    Raises
+    ------
+    ValueError
+        If ``m.r3 != 0`` (see :func:`cuspidal.offset.singular_cos_psi`).
     """
+    _refuse_offset(m, "f2_cos_theta2")
     den = m.r2 * np.cos(theta3) - m.d3 * np.sin(theta3)
     if den == 0.0:
         return None
@@ -245,6 +300,12 @@ def crossing_points(m: Manipulator) -> np.ndarray:
     ``theta3 = a`` (``cos a = -d3/d4``) the ``F2`` equation reads
     ``cos theta2 = sin a / (r2 cos a - d3 sin a)``.
 
+    With an offset ``r3 != 0`` there is no ``F1`` line; the points where the
+    singular set is not smooth (``det J`` and its gradient vanish) are the
+    folds of multiplicity >= 2 (an arc touching ``|g| = 1``, ``psi = 0`` or
+    ``pi``) and, on the degenerate family ``d4^2 = d3^2 + r2^2``, the points
+    where the singular line meets the arcs (:mod:`cuspidal.offset`).
+
     Returns
     -------
     ndarray, shape (n, 2)
@@ -252,6 +313,8 @@ def crossing_points(m: Manipulator) -> np.ndarray:
         no such point.  A tangency (``|cos theta2| = 1``) gives one point.
     """
     check_manipulator(m)
+    if m.r3 != 0.0:
+        return offset.crossing_points(m)
     pts = []
     for a in f1_theta3(m):
         c2 = f2_cos_theta2(m, a)
@@ -269,8 +332,11 @@ def is_generic(m: Manipulator) -> bool:
     :func:`crossing_points` and, for ``d4 = d3``, on the double line
     ``theta3 = pi`` (where ``F1`` and its gradient vanish).  ``F2`` alone is
     always regular: on ``F2 = 0``, ``dF2/dtheta3 = +-|(1 + d3 c2, r2 c2)|``.
+    With an offset ``r3 != 0``: no point of :func:`crossing_points`.
     """
     check_manipulator(m)
+    if m.r3 != 0.0:
+        return len(offset.crossing_points(m)) == 0
     return m.d4 != m.d3 and len(crossing_points(m)) == 0
 
 
@@ -290,7 +356,14 @@ def arc_point(m: Manipulator, theta2: ArrayLike, branch: int | np.ndarray):
         Values of ``theta2`` (radians).
     branch : int or ndarray of int
         F2 branch (0 or 1), broadcast with ``theta2``.
+
+    Raises
+    ------
+    ValueError
+        If ``m.r3 != 0``: the arcs are then parametrised by ``theta3``
+        (:func:`cuspidal.offset.arc_point`).
     """
+    _refuse_offset(m, "arc_point")
     th2 = np.asarray(theta2, dtype=float)
     th3 = f2_theta3(m, th2, branch)
     c2, s2 = np.cos(th2), np.sin(th2)
@@ -305,7 +378,8 @@ def critical_curves(m: Manipulator, n: int = 1441) -> list[np.ndarray]:
 
     Each is an array of shape (n, 2) of ``(rho, z)``, the image of an ``F2``
     curve sampled over ``theta2 in [-pi, pi]``.  The ``F1`` lines have points
-    as images: see :func:`f1_points`.
+    as images: see :func:`f1_points`.  With an offset ``r3 != 0``: the image
+    of each curve of :func:`singular_curves` (``n`` points for odd ``n``).
 
     Parameters
     ----------
@@ -315,11 +389,23 @@ def critical_curves(m: Manipulator, n: int = 1441) -> list[np.ndarray]:
     """
     check_manipulator(m)
     _check_points(n)
+    if m.r3 != 0.0:
+        return _offset_images(m, n)
     th2 = np.linspace(-np.pi, np.pi, n)
     out = []
     for k in (0, 1):
         rho, z, _ = arc_point(m, th2, k)
         out.append(np.column_stack([rho, z]))
+    return out
+
+
+def _offset_images(m: Manipulator, n: int) -> list[np.ndarray]:
+    half = (n + 1) // 2
+    out = [offset.arc_image(m, arc, half) for arc in offset.singular_arcs(m)]
+    for a in offset.singular_line(m):
+        th = _line_polyline(m, a, n)
+        p = m.fk(np.column_stack([np.zeros(n), th]))
+        out.append(np.column_stack([np.hypot(p[:, 0], p[:, 1]), p[:, 2]]))
     return out
 
 
@@ -333,9 +419,12 @@ def f1_points(m: Manipulator) -> np.ndarray:
     Returns
     -------
     ndarray, shape (n, 2)
-        One point per F1 line (none if ``d4 < d3``).
+        One point per F1 line (none if ``d4 < d3``, none with an offset
+        ``r3 != 0``: no line of the torus then maps to a point).
     """
     check_manipulator(m)
+    if m.r3 != 0.0:
+        return np.empty((0, 2))
     a = f1_theta3(m)
     B = m.r2 + m.d4 * np.sin(a)
     return np.column_stack([np.hypot(1.0, B), np.zeros_like(B)])

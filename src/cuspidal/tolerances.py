@@ -116,6 +116,13 @@ CROSSING_DECIMALS = 13
 #: less than this (radians) there.
 PINCH_TOL = 1e-9
 
+# the offset r3 != 0 (offset, offset_ik)
+#: The root of the fold polynomial at the singular line of the degenerate
+#: family ``d4^2 = d3^2 + r2^2`` (``A = D = 0``) is recognised when within
+#: this (radians) of the line's exact ``theta3``: the certified root is
+#: accurate to ~1e-15 and the other roots are isolated away from it.
+OFFSET_LINE_MATCH_TOL = 1e-9
+
 # regions of the section
 #: Levels of the sweep closer than this (relative to the height of the
 #: section) are one level, and the end of a curve piece that close to a level
