@@ -133,3 +133,124 @@ def test_section_ik_agrees_with_ik():
         assert len(got) == len(want)
         if len(got):
             assert_allclose(m.fk(got), np.tile([rho[k], 0.0, z[k]], (len(got), 1)), atol=1e-9)
+
+
+# --- the offset r3 != 0 ------------------------------------------------------
+
+from cuspidal.ik import exact_n_ik  # noqa: E402
+from cuspidal.kinematics import mdh_transform  # noqa: E402
+
+offsets = st.floats(-2.0, 2.0).filter(lambda v: abs(v) > 1e-3)
+
+
+def _mdh_fk(m, th):
+    """An independent FK: the product of the modified-DH matrices (with r3)."""
+    T = (mdh_transform(0.0, 0.0, th[0], 0.0) @ mdh_transform(-math.pi / 2, 1.0, th[1], m.r2)
+         @ mdh_transform(math.pi / 2, m.d3, th[2], m.r3))
+    return (T @ np.array([m.d4, 0.0, 0.0, 1.0]))[:3]
+
+
+@settings(max_examples=300, deadline=None, derandomize=True)
+@given(lengths, lengths, lengths, offsets, angles, angles, angles)
+def test_ik_round_trip_with_r3(d3, d4, r2, r3, t1, t2, t3):
+    m = Manipulator(d3, d4, r2, r3=r3)
+    th = np.array([t1, t2, t3])
+    p = _mdh_fk(m, th)
+    sols = ik(m, p)
+    assert 1 <= len(sols) <= 4
+    assert_allclose(np.array([_mdh_fk(m, s) for s in sols]), np.broadcast_to(p, sols.shape),
+                    atol=1e-9)
+    d = np.abs((sols - th + np.pi) % (2 * np.pi) - np.pi).max(axis=1)
+    assert d.min() < 1e-5 or abs(m.det_jacobian(t2, t3)) < 1e-6
+    # one solution per theta3: the lift of theta2 is unique when r3 != 0
+    th2, _, _ = lift_theta2(m, t3, float(p @ p), p[2])
+    assert abs(np.angle(np.exp(1j * (th2 - t2)))) < 1e-8
+
+
+def test_n_ik_with_r3_matches_the_number_of_ik_solutions():
+    rng = np.random.default_rng(21)
+    for _ in range(10):
+        m = Manipulator(*rng.uniform(0.2, 2.5, 3), r3=rng.choice([-1, 1]) * rng.uniform(0.02, 1.5))
+        th = rng.uniform(-np.pi, np.pi, (60, 3))
+        p = m.fk(th)
+        rho, z = np.hypot(p[:, 0], p[:, 1]), p[:, 2]
+        keep = np.abs(m.det_jacobian(th[:, 1], th[:, 2])) > 1e-3
+        counts = n_ik(m, rho[keep], z[keep])
+        assert np.array_equal(counts, [len(ik(m, q)) for q in p[keep]])
+        assert np.array_equal(counts, exact_n_ik(m, rho[keep], z[keep]))
+        assert np.all((counts >= 1) & (counts <= 4))
+        # section_ik: the same solutions, as rows
+        sec = section_ik(m, rho[keep], z[keep])
+        assert np.array_equal(np.sum(np.all(np.isfinite(sec), axis=-1), axis=1), counts)
+
+
+def test_n_ik_with_r3_is_the_paper_quartic_at_shifted_points():
+    """Independent route: quartic(r3; R, Z) = quartic(r3 = 0; R - r3^2, Z - r3^2)."""
+    rng = np.random.default_rng(22)
+    m = Manipulator(0.75, 0.85, 0.52, r3=0.4)
+    m0 = Manipulator(0.75, 0.85, 0.52)
+    rho, z = rng.uniform(0, 3, 2000), rng.uniform(-2, 2, 2000)
+    R, Z = rho**2 + z**2, z**2
+    co0 = m0.quartic_coefficients(R - 0.16, Z - 0.16)
+    assert_allclose(m.quartic_coefficients(R, Z), co0, atol=1e-12)
+    assert np.array_equal(n_ik(m, rho, z), count_real_roots(co0))
+
+
+def test_n_ik_with_r3_is_even_in_r3_and_in_z():
+    rng = np.random.default_rng(23)
+    rho, z = rng.uniform(0, 4, 3000), rng.uniform(-3, 3, 3000)
+    a, b = Manipulator(1.2, 0.9, 0.6, r3=0.7), Manipulator(1.2, 0.9, 0.6, r3=-0.7)
+    assert np.array_equal(n_ik(a, rho, z), n_ik(b, rho, z))
+    assert np.array_equal(n_ik(a, rho, z), n_ik(a, rho, -z))
+
+
+def test_points_outside_the_workspace_with_r3_have_no_solution():
+    m = Manipulator(2, 1.5, 1, r3=0.5)
+    assert ik(m, [20.0, 0.0, 0.0]).shape == (0, 3)
+    assert ik(m, [0.0, 0.0, 1e200]).shape == (0, 3)
+    assert n_ik(m, [20.0, 1e200, 0.0], [0.0, 0.0, 4.5]).tolist() == [0, 0, 0]
+    # beyond the reach of the r3 = 0 bound but reachable with r3: counted
+    m = Manipulator(1, 1, 1, r3=2.0)
+    p = m.fk([0.0, math.atan2(2.0, 2.0), 0.0])  # W = sqrt(8), psi = 0: the farthest point
+    R0 = (1 + 1 + 1) ** 2 + (1 + 1) ** 2
+    assert p @ p > R0
+    assert n_ik(m, np.hypot(p[0], p[1]) * (1 - 1e-9), p[2]) >= 1
+    assert len(ik(m, p * (1 - 1e-9))) >= 1
+
+
+def test_ik_with_r3_special_points():
+    m = Manipulator(2, 1.5, 1, r3=0.3)
+    p = m.fk([0.2, 0.4, np.pi])  # theta3 = pi: t = inf
+    sols = ik(m, p)
+    assert np.any(np.isclose(np.abs(sols[:, 2]), np.pi))
+    assert_allclose(m.fk(sols), np.broadcast_to(p, sols.shape), atol=1e-9)
+    # A = 0 (a line of the paper's family): an ordinary configuration now
+    m = Manipulator(0.5, 1.0, 0.7, r3=0.3)
+    th = np.array([0.3, -0.8, math.acos(-0.5)])
+    sols = ik(m, m.fk(th))
+    assert np.min(np.abs((sols - th + np.pi) % (2 * np.pi) - np.pi).max(axis=1)) < 1e-9
+
+
+def test_r3_zero_ik_functions_are_unchanged():
+    m, m0 = Manipulator(0.75, 0.85, 0.52, r3=0.0), Manipulator(0.75, 0.85, 0.52)
+    rng = np.random.default_rng(24)
+    rho, z = rng.uniform(0, 3, 500), rng.uniform(-2, 2, 500)
+    assert np.array_equal(n_ik(m, rho, z), n_ik(m0, rho, z))
+    assert np.array_equal(exact_n_ik(m, rho[:20], z[:20]), exact_n_ik(m0, rho[:20], z[:20]))
+    assert np.array_equal(section_ik(m, rho, z), section_ik(m0, rho, z), equal_nan=True)
+    p = np.array([1.0, 0.5, 0.3])
+    assert np.array_equal(ik(m, p), ik(m0, p))
+
+
+def test_ik_with_r3_validates_arguments():
+    m = Manipulator(2, 1.5, 1, r3=0.3)
+    with pytest.raises(ValueError, match="point"):
+        ik(m, [1.0, 2.0])
+    with pytest.raises(ValueError, match="point"):
+        ik(m, [1.0, float("nan"), 0.0])
+    with pytest.raises(TypeError, match="rho"):
+        n_ik(m, "1", 0.0)
+    with pytest.raises(ValueError, match="broadcast"):
+        n_ik(m, [1.0, 2.0], [0.0, 1.0, 2.0])
+    with pytest.raises(ValueError, match="z"):
+        exact_n_ik(m, 1.0, float("inf"))

@@ -97,3 +97,102 @@ def test_critical_curves_and_f1_points():
 def test_no_f1_lines_below_d3(d4):
     m = Manipulator(1.0 + (d4 == 1.0) * 0.5, d4, 0.3)
     assert len(singular_curves(m)) == 2
+
+
+# --- the offset r3 != 0 ------------------------------------------------------
+
+from cuspidal import offset  # noqa: E402
+from cuspidal.singularities import (  # noqa: E402
+    arc_point,
+    f1_theta3,
+    f2_cos_theta2,
+    f2_theta3,
+)
+
+OFFSET_EXAMPLES = [
+    (Manipulator(2, 1.5, 1, r3=0.3), "2(1,0)"),
+    (Manipulator(0.75, 0.85, 0.52, r3=0.05), "1(0,0)+2(1,0)"),
+    (Manipulator(0.75, 0.85, 0.52, r3=0.3), "2(1,0)"),
+    (Manipulator(1, 2, 0.5, r3=0.3), "2(0,0)"),
+    (Manipulator(0.5, 3, 0.3, r3=1.0), "4(1,0)"),
+]
+
+
+@pytest.mark.parametrize("m,cls", OFFSET_EXAMPLES, ids=repr)
+def test_singular_curves_with_r3(m, cls):
+    curves = singular_curves(m)
+    assert all(c.factor == "arc" for c in curves)
+    assert all(c.theta.shape == (721, 2) for c in curves)
+    for c in curves:
+        assert np.max(np.abs(m.det_jacobian(c.theta[:, 0], c.theta[:, 1]))) < 1e-11
+    # the class of each loop, read from its own jumps (count_jumps), against the
+    # sign changes of g at the folds of its arc
+    assert homotopy_class(curves) == cls
+    assert is_generic(m) and len(crossing_points(m)) == 0
+    assert f1_points(m).shape == (0, 2)
+    crit = critical_curves(m)
+    assert len(crit) == len(curves) and all(c.shape == (1441, 2) for c in crit)
+    # the critical curves are the FK images of the singular curves sampled alike
+    for c, s in zip(crit, singular_curves(m, 1441)):
+        p = m.fk(np.column_stack([np.zeros(len(s.theta)), s.theta]))
+        assert_allclose(c[:, 0], np.hypot(p[:, 0], p[:, 1]), atol=1e-12)
+        assert_allclose(c[:, 1], p[:, 2], atol=1e-7)  # the folds: z = 0 exactly in c
+
+
+def test_homotopy_class_with_r3_from_a_grid_of_sign_changes():
+    """Independent route: a loop of class (1, 0) crosses every column theta2 = const,
+    a contractible one misses some; counted from det J on a grid."""
+    for m, cls in OFFSET_EXAMPLES:
+        th3 = np.linspace(-np.pi, np.pi, 4001)
+        cols = np.linspace(-np.pi, np.pi, 73, endpoint=False) + 0.01
+        changes = []
+        for t2 in cols:
+            s = np.sign(m.det_jacobian(t2, th3))
+            changes.append(int(np.sum(s[1:] != s[:-1])))
+        n_wrapping = int(cls.split("(1,0)")[0][-1]) if "(1,0)" in cls else 0
+        # every column meets each wrapping loop at least twice... once per loop
+        # (a (1, 0) loop is a graph over theta2 in psi, crossed once per column)
+        assert min(changes) >= n_wrapping
+        if "(0,0)" in cls:
+            assert max(changes) > min(changes)
+
+
+def test_r3_sign_symmetry_of_the_homotopy_class_and_critical_curves():
+    rng = np.random.default_rng(31)
+    for _ in range(30):
+        d3, d4, r2 = rng.uniform(0.1, 3, 3)
+        r3 = rng.uniform(0.01, 2)
+        a, b = Manipulator(d3, d4, r2, r3=r3), Manipulator(d3, d4, r2, r3=-r3)
+        assert homotopy_class(singular_curves(a)) == homotopy_class(singular_curves(b))
+        for ca, cb in zip(critical_curves(a, 301), critical_curves(b, 301)):
+            assert_allclose(ca, cb, atol=1e-12)
+
+
+def test_r3_zero_singularities_are_unchanged():
+    m, m0 = Manipulator(0.75, 0.85, 0.52, r3=0.0), Manipulator(0.75, 0.85, 0.52)
+    for a, b in zip(singular_curves(m), singular_curves(m0)):
+        assert a.factor == b.factor and np.array_equal(a.theta, b.theta)
+    for a, b in zip(critical_curves(m), critical_curves(m0)):
+        assert np.array_equal(a, b)
+    assert np.array_equal(crossing_points(m), crossing_points(m0))
+    assert is_generic(m) == is_generic(m0) and np.array_equal(f1_points(m), f1_points(m0))
+
+
+def test_the_paper_formulas_refuse_r3():
+    m = Manipulator(2, 1.5, 1, r3=0.3)
+    for call in (lambda: f2_theta3(m, 0.0), lambda: f1_theta3(m), lambda: f2_cos_theta2(m, 0.1),
+                 lambda: arc_point(m, 0.0, 0)):
+        with pytest.raises(ValueError, match=r"r3 != 0"):
+            call()
+
+
+def test_non_generic_offset_manipulator():
+    # d4^2 = d3^2 + r2^2: a whole singular line; with r3 = 1 it meets an arc
+    m = Manipulator(3, 5, 4, r3=1.0)
+    curves = singular_curves(m)
+    assert [c.factor for c in curves].count("line") == 1
+    assert not is_generic(m) and len(crossing_points(m)) == 2
+    assert len(critical_curves(m)) == len(curves)
+    # r3 = 0.05: the line is apart from the arcs
+    assert is_generic(Manipulator(3, 5, 4, r3=0.05))
+    assert len(offset.singular_line(Manipulator(3, 5, 4, r3=0.05))) == 1

@@ -22,6 +22,7 @@ import flint
 import numpy as np
 from numpy.typing import ArrayLike
 
+from . import offset_ik
 from .kinematics import Manipulator, check_manipulator, fk, jacobian, quartic_coefficients
 from .numerics import batch_roots, polish_root, wrap
 from .tolerances import (
@@ -114,6 +115,8 @@ def n_ik(m: Manipulator, rho: ArrayLike, z: ArrayLike) -> np.ndarray:
     [2, 4, 0]
     """
     check_manipulator(m)
+    if m.r3 != 0.0:
+        return offset_ik.n_ik(m, rho, z)
     rho = real_array("rho", rho)
     z = real_array("z", z)
     try:
@@ -165,6 +168,8 @@ def exact_n_ik(m: Manipulator, rho: ArrayLike, z: ArrayLike) -> np.ndarray:
     [2, 4, 0]
     """
     check_manipulator(m)
+    if m.r3 != 0.0:
+        return offset_ik.exact_n_ik(m, rho, z)
     rho = real_array("rho", rho)
     z = real_array("z", z)
     try:
@@ -215,6 +220,8 @@ def lift_theta2(m: Manipulator, theta3: ArrayLike, R: ArrayLike, z: ArrayLike) -
     (theta2, A, B)
         ``theta2`` in ``(-pi, pi]``.
     """
+    if m.r3 != 0.0:
+        return offset_ik.lift_theta2(m, theta3, R, z)
     A = m.d3 + m.d4 * np.cos(theta3)
     B = m.r2 + m.d4 * np.sin(theta3)
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -283,6 +290,8 @@ def ik(m: Manipulator, point: ArrayLike) -> np.ndarray:
     (4, True)
     """
     check_manipulator(m)
+    if m.r3 != 0.0:
+        return offset_ik.ik(m, point)
     p = _validate_point(point)
     x, y, z = p
     with np.errstate(over="ignore"):
@@ -365,6 +374,8 @@ def section_ik(m: Manipulator, rho: ArrayLike, z: ArrayLike, tol: float = IK_RES
         Joint angles wrapped to ``[-pi, pi)``; missing solutions are NaN.
     """
     check_manipulator(m)
+    if m.r3 != 0.0:
+        return offset_ik.section_ik(m, rho, z, tol)
     rho = np.atleast_1d(real_array("rho", rho))
     z = np.atleast_1d(real_array("z", z))
     rho, z = np.broadcast_arrays(rho, z)

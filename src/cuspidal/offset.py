@@ -458,7 +458,10 @@ def arc_point(m: Manipulator, theta3: ArrayLike) -> tuple:
     image has ``z = -W sin psi <= 0``.  The upper half ``|z|`` of the
     critical curves is ``(rho, -z)``; the other half is its mirror
     (``psi -> -psi``, ``theta2 -> 2 phi - theta2``).  Outside the arcs
-    (``|g| > 1``) the square root is clamped to 0.
+    (``|g| > 1``) the square root is clamped to 0.  At a fold (``|g| = 1``)
+    ``z = 0`` exactly in theory; the rounded fold gives ``|z|`` of order
+    ``sqrt(eps) W`` (the square root amplifies the error): a sweep should
+    take the ends of an arc on ``z = 0``.
 
     Parameters
     ----------
@@ -554,6 +557,7 @@ def arc_image(m: Manipulator, arc: SingularArc, n: int = 721) -> np.ndarray:
     """
     check_offset(m)
     rho, z, _, _ = arc_point(m, arc.theta3_at(np.linspace(0.0, 1.0, n)))
+    z[0] = z[-1] = 0.0  # the folds exactly (arc_point gives ~sqrt(eps) W there)
     return np.column_stack([np.concatenate([rho, rho[::-1][1:]]),
                             np.concatenate([z, -z[::-1][1:]])])
 
