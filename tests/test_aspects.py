@@ -82,3 +82,68 @@ def test_aspect_samples_lie_in_distinct_aspects(p):
     # the hole must be wide enough for the pinched regions to span pixels
     comp = grid_components(m, n=3000, hole=0.06, samples=a.samples)
     assert None not in comp and len(set(comp)) == a.n_aspects
+
+
+# --- the offset r3 != 0 ------------------------------------------------------
+
+from cuspidal import n_ik  # noqa: E402
+from cuspidal.aspects import aspect_index, solutions_per_aspect  # noqa: E402
+
+OFFSET = [
+    (2, 1.5, 1, 0.3), (0.75, 0.85, 0.52, 0.05), (0.75, 0.85, 0.52, -0.3), (1, 2, 0.5, 0.3),
+    (0.5, 3, 0.3, 1.0), (0.21, 0.25, 0.19, 1.0), (1.36, 0.75, 0.35, -0.05),
+]
+
+
+@pytest.mark.parametrize("p", OFFSET)
+def test_offset_aspects_against_sign_grid(p):
+    m = Manipulator(*p[:3], r3=p[3])
+    assert is_generic(m)
+    a = aspects(m)
+    assert a.n_aspects == a.n_aspects_merged == grid_components(m, n=600)
+    assert a.samples.shape == (a.n_aspects, 2) and not a.tangency
+    # every sample in its own grid component, and aspect_index agrees with the grid
+    comp = grid_components(m, n=600, samples=a.samples)
+    assert None not in comp and len(set(comp)) == a.n_aspects
+    assert aspect_index(m, a.samples[:, 0], a.samples[:, 1]).tolist() == list(range(a.n_aspects))
+    rng = np.random.default_rng(41)
+    th = rng.uniform(-np.pi, np.pi, (400, 2))
+    th = th[np.abs(m.det_jacobian(th[:, 0], th[:, 1])) > 0.05]  # off the singular set
+    lab = aspect_index(m, th[:, 0], th[:, 1])
+    grid = grid_components(m, n=600, samples=th)
+    pairs = {(g, k) for g, k in zip(grid, lab) if g is not None}
+    assert len(pairs) == len({g for g, _ in pairs}) == len({k for _, k in pairs})
+
+
+def test_offset_aspects_non_generic_line():
+    # d4^2 = d3^2 + r2^2: a singular line crossing an arc at two points
+    m = Manipulator(3, 5, 4, r3=1.0)
+    a = aspects(m)
+    assert len(a.crossings) == 2
+    assert a.n_aspects == grid_components(m, n=1200, hole=0.02)
+    assert a.n_aspects_merged < a.n_aspects
+
+
+def test_offset_aspects_sign_symmetry_and_r3_zero_unchanged():
+    for p in OFFSET:
+        a, b = aspects(Manipulator(*p[:3], r3=p[3])), aspects(Manipulator(*p[:3], r3=-p[3]))
+        assert (a.n_aspects, a.n_aspects_merged) == (b.n_aspects, b.n_aspects_merged)
+    m, m0 = Manipulator(0.75, 0.85, 0.52, r3=0.0), Manipulator(0.75, 0.85, 0.52)
+    a, b = aspects(m), aspects(m0)
+    assert (a.n_aspects, a.n_aspects_merged, a.tangency) == (b.n_aspects, b.n_aspects_merged, b.tangency)
+    assert np.array_equal(a.samples, b.samples) and np.array_equal(a.crossings, b.crossings)
+
+
+def test_offset_solutions_per_aspect_sum_to_n_ik():
+    m = Manipulator(0.5, 3, 0.3, r3=1.0)
+    rng = np.random.default_rng(42)
+    th = rng.uniform(-np.pi, np.pi, (200, 3))
+    th = th[np.abs(m.det_jacobian(th[:, 1], th[:, 2])) > 1e-2]
+    p = m.fk(th)
+    per = solutions_per_aspect(m, p)
+    assert per.shape == (len(p), aspects(m).n_aspects)
+    assert np.array_equal(per.sum(axis=1), n_ik(m, np.hypot(p[:, 0], p[:, 1]), p[:, 2]))
+    # the aspect of the configuration we started from has a solution
+    lab = aspect_index(m, th[:, 1], th[:, 2])
+    assert np.all(per[np.arange(len(p)), lab] >= 1)
+    assert solutions_per_aspect(m, p[0]).shape == (aspects(m).n_aspects,)

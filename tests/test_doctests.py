@@ -10,6 +10,7 @@ MODULES = [
     "cuspidal.kinematics",
     "cuspidal.singularities",
     "cuspidal.offset",
+    "cuspidal.offset_ik",
     "cuspidal.cusps",
     "cuspidal.ik",
     "cuspidal.nodes",

@@ -52,3 +52,44 @@ def test_nodes_have_two_double_roots():
 def test_node_points_validates():
     with pytest.raises(TypeError, match="m must be"):
         node_points([2.0, 1.5, 1.0])
+
+
+# --- the offset r3 != 0 ------------------------------------------------------
+
+OFFSET = [(0.75, 0.85, 0.52, 1.0), (1, 2, 0.5, 0.3), (0.5, 3, 0.3, -1.0), (0.21, 0.25, 0.19, 1.0),
+          (1.36, 0.75, 0.35, 0.05), (2, 1.5, 1, 0.3), (0.21, 0.25, 0.19, 0.3)]
+
+
+@pytest.mark.parametrize("p", OFFSET)
+def test_offset_nodes_against_polyline_intersections(p):
+    m = Manipulator(*p[:3], r3=p[3])
+    assert is_generic(m)
+    nodes = node_points(m)
+    assert curve_self_intersections(critical_curves(m, n=2001)) == len(nodes), p
+    for (rho, z), pair in zip(nodes.points, nodes.theta):
+        for th in pair:
+            x, y, zz = m.fk(th)
+            assert_allclose([np.hypot(x, y), zz], [rho, z], atol=1e-8)
+            assert abs(m.det_jacobian(th[1], th[2])) < 1e-8
+        assert abs(pair[0][2] - pair[1][2]) > 1e-6
+        co = m.quartic_coefficients(rho * rho + z * z, z * z)
+        for th in pair:
+            t = np.tan(th[2] / 2)
+            scale = np.abs(co).max() * (1 + abs(t)) ** 4
+            assert abs(np.polyval(np.polyder(co), t)) < 1e-7 * scale
+
+
+def test_offset_nodes_sign_symmetry_and_r3_zero_unchanged():
+    rng = np.random.default_rng(51)
+    for q in rng.uniform(0.1, 2.5, (20, 3)):
+        r3 = rng.uniform(0.01, 1.5)
+        a, b = node_points(Manipulator(*q, r3=r3)), node_points(Manipulator(*q, r3=-r3))
+        assert_allclose(a.points, b.points, atol=1e-12)
+        a0, b0 = node_points(Manipulator(*q, r3=0.0)), node_points(Manipulator(*q))
+        assert np.array_equal(a0.points, b0.points) and np.array_equal(a0.theta, b0.theta)
+
+
+def test_offset_node_points_validates():
+    m = Manipulator(1, 2, 0.5, r3=0.3)
+    with pytest.raises(ValueError, match="tol"):
+        node_points(m, tol=-1.0)

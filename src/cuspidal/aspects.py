@@ -41,6 +41,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
+from . import offset_features
 from .ik import section_ik
 from .kinematics import Manipulator, check_manipulator
 from .numerics import TWO_PI, UnionFind, wrap
@@ -148,6 +149,8 @@ def aspects(m: Manipulator) -> Aspects:
         If the singular curves cannot be followed across a crossing.
     """
     check_manipulator(m)
+    if m.r3 != 0.0:
+        return Aspects(*offset_features.aspect_parts(m))
     ncurves = 2 + len(f1_theta3(m))
     cross = crossing_points(m)
     if len(cross) == 0:
@@ -221,6 +224,8 @@ def aspect_index(m: Manipulator, theta2: ArrayLike, theta3: ArrayLike) -> np.nda
         ``d3 = d4``): its aspects are not bands.
     """
     check_manipulator(m)
+    if m.r3 != 0.0:
+        return offset_features.aspect_index(m, theta2, theta3)
     if m.d3 == m.d4 or len(crossing_points(m)):
         raise ValueError(f"aspect_index needs a generic manipulator (no crossing of "
                          f"singular curves, d3 != d4); {m} is not generic")
@@ -249,6 +254,8 @@ def solutions_per_aspect(m: Manipulator, points: ArrayLike) -> np.ndarray:
         :func:`aspect_index`.
     """
     check_manipulator(m)
+    if m.r3 != 0.0:
+        return offset_features.solutions_per_aspect(m, points)
     p = real_array("points", points, "points (x, y, z) of finite reals")
     single = p.ndim == 1
     p = np.atleast_2d(p)

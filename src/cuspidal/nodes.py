@@ -12,6 +12,7 @@ from __future__ import annotations
 import flint
 import numpy as np
 
+from . import offset_features
 from .cusps import CuspPoints
 from .ik import lift_theta2
 from .kinematics import Manipulator, check_manipulator, quartic_coefficients
@@ -120,6 +121,8 @@ def node_points(m: Manipulator, tol: float = NODE_TOL) -> CuspPoints:
     0
     """
     check_manipulator(m)
+    if m.r3 != 0.0:
+        return offset_features.node_points(m, tol)
     tol = validate_tolerance("tol", tol)
     d3, d4, r2 = m.d3, m.d4, m.r2
     root = np.sqrt(((d3 - 1.0) ** 2 + r2**2) * ((d3 + 1.0) ** 2 + r2**2))
