@@ -11,6 +11,7 @@ MODULES = [
     "cuspidal.singularities",
     "cuspidal.offset",
     "cuspidal.offset_ik",
+    "cuspidal.offset_features",
     "cuspidal.cusps",
     "cuspidal.ik",
     "cuspidal.nodes",

@@ -47,6 +47,7 @@ singular (:func:`singular_line`).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import flint
 import numpy as np
@@ -336,6 +337,12 @@ def folds(m: Manipulator) -> Folds:
     (4, [1, 1, 1, 1], [1.0, -1.0, 1.0, -1.0])
     """
     check_offset(m)
+    return _folds(m)
+
+
+@lru_cache(maxsize=1024)
+def _folds(m: Manipulator) -> Folds:
+    """:func:`folds` (cached per manipulator: the exact isolation takes ~1 ms)."""
     line = _line_theta3(m)
     th, mult = [], []
     for t, k in _real_roots(_fold_poly(m)):
@@ -348,7 +355,10 @@ def folds(m: Manipulator) -> Folds:
     th = np.array(th, dtype=float)
     A, _, D, s3 = _terms(m, th)
     g = np.sign(-A * s3 / D) if len(th) else np.empty(0)
-    return Folds(th, np.array(mult, dtype=int), g.astype(float))
+    out = Folds(th, np.array(mult, dtype=int), g.astype(float))
+    for arr in (out.theta3, out.multiplicity, out.g):
+        arr.setflags(write=False)  # shared by the cache
+    return out
 
 
 # --- the arcs -------------------------------------------------------------------
@@ -431,7 +441,12 @@ def singular_arcs(m: Manipulator) -> tuple[SingularArc, ...]:
     [(1, 0), (1, 0)]
     """
     check_offset(m)
-    f = folds(m)
+    return _arcs(m)
+
+
+@lru_cache(maxsize=1024)
+def _arcs(m: Manipulator) -> tuple[SingularArc, ...]:
+    f = _folds(m)
     odd = f.multiplicity % 2 == 1
     th, gs = f.theta3[odd], f.g[odd]
     if len(th) == 0:
@@ -591,6 +606,11 @@ def arc_breakpoints(m: Manipulator) -> list[np.ndarray]:
         ``hi`` (unwrapped as the arc).
     """
     check_offset(m)
+    return [b.copy() for b in _breakpoints(m)]
+
+
+@lru_cache(maxsize=1024)
+def _breakpoints(m: Manipulator) -> tuple[np.ndarray, ...]:
     cand = [0.0, np.pi]
     if m.d4 >= m.d3:
         a = float(np.arccos(-m.d3 / m.d4))
@@ -601,7 +621,7 @@ def arc_breakpoints(m: Manipulator) -> list[np.ndarray]:
         cand.append(np.pi)
     cand = np.array(cand)
     out = []
-    for arc in singular_arcs(m):
+    for arc in _arcs(m):
         inside = []
         for c in cand:
             # the representative of c in (lo, hi)
@@ -609,7 +629,8 @@ def arc_breakpoints(m: Manipulator) -> list[np.ndarray]:
             if arc.lo < v < arc.hi:
                 inside.append(v)
         out.append(np.unique(np.array([arc.lo, *inside, arc.hi])))
-    return out
+        out[-1].setflags(write=False)  # shared by the cache
+    return tuple(out)
 
 
 def crossing_points(m: Manipulator) -> np.ndarray:

@@ -137,6 +137,14 @@ def aspect_parts(m: Manipulator) -> tuple:
         aspect, in the order of the labels of :func:`aspect_index`;
         ``tangency`` is True when an arc touches ``|g| = 1`` without ending
         (a fold of even multiplicity).
+
+    Examples
+    --------
+    Two contractible arcs (class ``2(0,0)``): the two disks they bound and
+    the rest of the torus.
+
+    >>> aspect_parts(Manipulator(1, 2, 0.5, r3=0.3))[:2]
+    (3, 3)
     """
     check_offset(m)
     cuts, mids, inside, strict, merged = _pieces(m)
