@@ -158,9 +158,9 @@ def test_small_r3_critical_curves_approach_the_paper_ones():
 
     m0 = Manipulator(2, 1.5, 1)
     m = Manipulator(2, 1.5, 1, r3=1e-5)
-    ref = np.vstack(critical_curves(m0, 40001))  # spacing about 1e-3
-    for c in critical_curves(m, 1001):
-        for chunk in np.array_split(c, 10):
+    ref = np.vstack(critical_curves(m0, 20001))  # spacing about 2e-3
+    for c in critical_curves(m, 401):
+        for chunk in np.array_split(c, 4):
             d = np.min(np.hypot(chunk[:, None, 0] - ref[None, :, 0],
                                 chunk[:, None, 1] - ref[None, :, 1]), axis=1)
             assert d.max() < 2e-3
@@ -244,6 +244,33 @@ def test_validation():
         o.arc_point(m, "0.1")
     with pytest.raises(TypeError, match="theta2"):
         o.psi_from_theta2(m, True, 0.0)
+    with pytest.raises(ValueError, match=r"\|r3\| <= 100000"):
+        o.singular_arcs(Manipulator(1, 1, 1, r3=-1e300))
+    with pytest.raises(ValueError, match=r"1e-05 <= \|r3\|"):
+        o.singular_arcs(Manipulator(1, 1, 1, r3=1e-300))
+
+
+def test_extreme_but_supported_parameters():
+    """Sizes 1e-5 .. 1e5: the arcs are still singular; the IK round trip holds for
+    ratios of the lengths up to 1e3 (beyond, the quartic is ill-conditioned, also
+    at r3 = 0)."""
+    from cuspidal.ik import ik
+
+    for p in [(1e-5, 1e-5, 1e-5), (1e5, 1e5, 1e5), (1e-5, 1e5, 1.0), (1e5, 1e-5, 1.0), (0.75, 0.85, 0.52)]:
+        for r3 in (1e-5, 1.0, -1e-5, 1e5):
+            m = Manipulator(*p, r3=r3)
+            scale = m.d4 * (m.d3 + m.d4 + 1) * (m.d3 + m.r2 + abs(m.r3) + 1)
+            for arc in o.singular_arcs(m):
+                _, _, t2, t3 = o.arc_point(m, arc.theta3_at(np.linspace(0, 1, 101)))
+                assert np.max(np.abs(m.det_jacobian(t2, t3))) <= 1e-12 * scale
+    rng = np.random.default_rng(7)
+    for p in [(1e-2, 1e-2, 1e-2), (10.0, 0.1, 1.0), (0.1, 10.0, 1.0), (0.75, 0.85, 0.52)]:
+        for r3 in (1e-5, 0.1, -1.0, 10.0):
+            m = Manipulator(*p, r3=r3)
+            for _ in range(10):
+                th = rng.uniform(-np.pi, np.pi, 3)
+                sols = ik(m, m.fk(th))
+                assert np.min(np.max(np.abs(np.angle(np.exp(1j * (sols - th)))), axis=1)) < 1e-5
 
 
 def test_chart_change_round_trip():

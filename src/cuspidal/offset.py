@@ -55,7 +55,7 @@ from numpy.typing import ArrayLike
 
 from .kinematics import Manipulator, check_manipulator
 from .numerics import TWO_PI, wrap
-from .tolerances import OFFSET_LINE_MATCH_TOL
+from .tolerances import OFFSET_LINE_MATCH_TOL, SUPPORTED_MAX, SUPPORTED_MIN
 from .validation import real_array
 
 __all__ = [
@@ -77,6 +77,7 @@ __all__ = [
     "arc_breakpoints",
     "crossing_points",
     "check_offset",
+    "check_resolvable",
 ]
 
 
@@ -89,12 +90,39 @@ def check_offset(m: object, name: str = "m") -> None:
         If ``m`` is not a Manipulator.
     ValueError
         If ``m.r3 == 0`` (the reduced model needs ``W > 0``; the paper's
-        family is handled by :mod:`cuspidal.singularities`).
+        family is handled by :mod:`cuspidal.singularities`), or ``|r3| >
+        SUPPORTED_MAX`` (``1e5``, the supported range of the lengths: beyond
+        it ``r3^2`` and the coefficients of the quartic overflow or swamp
+        the other lengths).
     """
     check_manipulator(m, name)
     if m.r3 == 0.0:
         raise ValueError(f"{name} must have an offset r3 != 0 for cuspidal.offset (the reduced "
                          f"model needs W = sqrt(A^2 + r3^2) > 0); got {m!r}")
+    if abs(m.r3) > SUPPORTED_MAX:
+        raise ValueError(f"r3 must satisfy |r3| <= {SUPPORTED_MAX:g} (the supported range of the "
+                         f"lengths over d2; beyond it the floating-point computations overflow); "
+                         f"got {m.r3!r}")
+
+
+def check_resolvable(m: object, name: str = "m") -> None:
+    """:func:`check_offset`, and ``|r3| >= SUPPORTED_MIN`` for the singular set.
+
+    For ``0 < |r3| < 1e-5`` (the smallest supported length over ``d2``) the
+    folds near ``A = 0`` come in pairs about ``|r3|`` apart: their exact
+    isolation needs a precision that grows without bound (seconds at
+    ``1e-300``) and the floating-point arcs between them are not resolved.
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`check_offset`; ValueError also for ``|r3| < SUPPORTED_MIN``.
+    """
+    check_offset(m, name)
+    if abs(m.r3) < SUPPORTED_MIN:
+        raise ValueError(f"r3 must be 0 or satisfy {SUPPORTED_MIN:g} <= |r3| <= {SUPPORTED_MAX:g} for "
+                         f"the singular set (smaller offsets split the folds near A = 0 by less "
+                         f"than the supported lengths resolve); got {m.r3!r}")
 
 
 def _theta(name: str, value: object) -> np.ndarray:
@@ -309,7 +337,7 @@ def singular_line(m: Manipulator) -> np.ndarray:
     -------
     ndarray, shape (0,) or (1,)
     """
-    check_offset(m)
+    check_resolvable(m)
     a = _line_theta3(m)
     return np.empty(0) if a is None else np.array([a])
 
@@ -336,7 +364,7 @@ def folds(m: Manipulator) -> Folds:
     >>> len(f.theta3), f.multiplicity.tolist(), f.g.tolist()
     (4, [1, 1, 1, 1], [1.0, -1.0, 1.0, -1.0])
     """
-    check_offset(m)
+    check_resolvable(m)
     return _folds(m)
 
 
@@ -440,7 +468,7 @@ def singular_arcs(m: Manipulator) -> tuple[SingularArc, ...]:
     >>> [a.jumps for a in arcs]
     [(1, 0), (1, 0)]
     """
-    check_offset(m)
+    check_resolvable(m)
     return _arcs(m)
 
 
@@ -605,7 +633,7 @@ def arc_breakpoints(m: Manipulator) -> list[np.ndarray]:
         One sorted array per arc of :func:`singular_arcs`, from ``lo`` to
         ``hi`` (unwrapped as the arc).
     """
-    check_offset(m)
+    check_resolvable(m)
     return [b.copy() for b in _breakpoints(m)]
 
 
@@ -658,7 +686,7 @@ def crossing_points(m: Manipulator) -> np.ndarray:
         ``(theta2, theta3)`` wrapped to ``[-pi, pi)``, sorted; empty for a
         generic manipulator.
     """
-    check_offset(m)
+    check_resolvable(m)
     f = folds(m)
     pts = []
     for th3, k, g in zip(f.theta3, f.multiplicity, f.g):
