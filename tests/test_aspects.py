@@ -147,3 +147,14 @@ def test_offset_solutions_per_aspect_sum_to_n_ik():
     lab = aspect_index(m, th[:, 1], th[:, 2])
     assert np.all(per[np.arange(len(p)), lab] >= 1)
     assert solutions_per_aspect(m, p[0]).shape == (aspects(m).n_aspects,)
+
+
+def test_offset_aspects_of_random_manipulators_against_sign_grid():
+    rng = np.random.default_rng(43)
+    seen = set()
+    for _ in range(16):
+        m = Manipulator(*rng.uniform(0.1, 2.5, 3), r3=rng.choice([-1, 1]) * rng.uniform(0.2, 1.5))
+        a = aspects(m)
+        assert a.n_aspects == a.n_aspects_merged == grid_components(m, n=500), m
+        seen.add(a.n_aspects)
+    assert len(seen) >= 2  # not all alike
