@@ -93,3 +93,11 @@ def test_offset_node_points_validates():
     m = Manipulator(1, 2, 0.5, r3=0.3)
     with pytest.raises(ValueError, match="tol"):
         node_points(m, tol=-1.0)
+
+
+@pytest.mark.slow  # about 20 s: polyline self-intersections of 20 manipulators
+def test_offset_nodes_of_random_manipulators_against_polyline_intersections():
+    rng = np.random.default_rng(77)
+    for _ in range(20):
+        m = Manipulator(*rng.uniform(0.1, 2.5, 3), r3=rng.uniform(-1.5, 1.5))
+        assert len(node_points(m)) == curve_self_intersections(critical_curves(m, n=1601)), m

@@ -225,3 +225,11 @@ def test_architecture_frames_follow_the_dh_convention():
     texts = {t.get_text() for t in fig.axes[0].texts}
     assert {"$d_2$", "$d_3$", "$d_4$", "$r_2$", r"$\alpha_2$", r"$\alpha_3$"} <= texts
     plt.close(fig)
+
+
+@pytest.mark.parametrize("p", [(1, 2, 0.5, 0.3), (0.75, 0.85, 0.52, 0.05), (0.5, 3, 0.3, -1.0)])
+def test_aspect_grid_with_r3_counts_the_aspects(p):
+    """With an offset the grid uses the sign of det J (no F1 factor)."""
+    m = Manipulator(*p[:3], r3=p[3])
+    labels, _ = aspect_grid(m, 401)
+    assert len(np.unique(labels)) == aspects(m).n_aspects

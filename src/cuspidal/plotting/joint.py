@@ -51,9 +51,12 @@ def aspect_grid(m: Manipulator, n: int = 401) -> tuple[np.ndarray, np.ndarray]:
     t = -np.pi + (np.arange(n) + 0.5) * (2.0 * np.pi / n)
     t2, t3 = np.meshgrid(t, t)
     c3, s3 = np.cos(t3), np.sin(t3)
-    f1 = m.d3 + m.d4 * c3
-    f2 = s3 + np.cos(t2) * (m.d3 * s3 - m.r2 * c3)
-    key = (np.sign(f1) + 1) * 3 + (np.sign(f2) + 1)
+    if m.r3 != 0.0:  # no factor F1 with an offset: the sign of det J itself
+        key = np.sign(m.det_jacobian(t2, t3)) + 1
+    else:
+        f1 = m.d3 + m.d4 * c3
+        f2 = s3 + np.cos(t2) * (m.d3 * s3 - m.r2 * c3)
+        key = (np.sign(f1) + 1) * 3 + (np.sign(f2) + 1)
     labels = np.zeros((n, n), dtype=int)
     count = 0
     for k in np.unique(key):
@@ -67,7 +70,8 @@ def aspect_grid(m: Manipulator, n: int = 401) -> tuple[np.ndarray, np.ndarray]:
             uf.union(int(b), int(a))  # the root of b stays a root
 
     glue(labels[:, 0], labels[:, -1], key[:, 0] == key[:, -1])
-    double_line_at_pi = len(f1_theta3(m)) > 0 and np.any(np.isclose(np.abs(f1_theta3(m)), np.pi))
+    double_line_at_pi = (m.r3 == 0.0 and len(f1_theta3(m)) > 0
+                         and np.any(np.isclose(np.abs(f1_theta3(m)), np.pi)))
     if not double_line_at_pi:
         glue(labels[0, :], labels[-1, :], key[0, :] == key[-1, :])
     roots = np.array([uf.find(x) for x in range(count + 1)])
