@@ -101,3 +101,23 @@ def test_offset_nodes_of_random_manipulators_against_polyline_intersections():
     for _ in range(20):
         m = Manipulator(*rng.uniform(0.1, 2.5, 3), r3=rng.uniform(-1.5, 1.5))
         assert len(node_points(m)) == curve_self_intersections(critical_curves(m, n=1601)), m
+
+
+def test_offset_node_crossing_z0_is_decided_exactly():
+    """A node pair meets z = 0 at r3^2 = -Z0 (Z0 < 0: a 'virtual' node of r3 = 0); just
+    below that r3 there is no node, just above there are two, mirror images."""
+    d3, d4, r2 = 1.739, 2.068, 1.129
+    m0 = Manipulator(d3, d4, r2)
+    root = np.sqrt(((d3 - 1.0) ** 2 + r2**2) * ((d3 + 1.0) ** 2 + r2**2))
+    a0, b, _, dd, e0 = m0.quartic_coefficients(d4 * d4 - root, 0.0)
+    Z0 = (a0 * dd * dd - e0 * b * b) / (b * b - dd * dd)
+    assert Z0 < 0
+    r3 = float(np.sqrt(-Z0))
+    assert len(node_points(m0)) == 0
+    assert len(node_points(Manipulator(d3, d4, r2, r3=r3 * (1 - 1e-6)))) == 0
+    above = node_points(Manipulator(d3, d4, r2, r3=r3 * (1 + 1e-3)))
+    assert len(above) == 2
+    assert_allclose(above.points[0], above.points[1] * [1, -1])
+    # independent check: the critical curves cross there (polyline intersections)
+    m = Manipulator(d3, d4, r2, r3=r3 * (1 + 1e-1))
+    assert curve_self_intersections(critical_curves(m, n=2001)) == len(node_points(m)) == 2

@@ -34,6 +34,7 @@ to ``R = R0 + r3^2``, ``z^2 = Z0 + r3^2``.
 """
 from __future__ import annotations
 
+import flint
 import numpy as np
 from numpy.typing import ArrayLike
 
@@ -43,7 +44,7 @@ from .ik import lift_theta2, section_ik
 from .kinematics import Manipulator, quartic_coefficients
 from .numerics import TWO_PI, UnionFind, wrap
 from .offset import check_offset
-from .tolerances import NODE_EQUATION_TOL, NODE_TOL
+from .tolerances import NODE_EQUATION_TOL, NODE_TOL, NODE_Z_PREC_BITS
 from .validation import real_array, validate_tolerance
 
 __all__ = ["aspect_parts", "aspect_index", "solutions_per_aspect", "node_points"]
@@ -229,6 +230,36 @@ def solutions_per_aspect(m: Manipulator, points: ArrayLike) -> np.ndarray:
     return out[0] if single else out
 
 
+def _node_z_sign(m: Manipulator, sphere: int) -> int:
+    """Sign of ``z^2 = Z0 + r3^2`` of the node on the sphere ``sphere``, certified.
+
+    The computation of :func:`node_points` in interval arithmetic (arb, at
+    :data:`~cuspidal.tolerances.NODE_Z_PREC_BITS` bits) on the exact
+    parameters; 0 if the ball contains 0.  Called only where the float
+    ``z^2`` is within the clamping band of ``tol``.
+    """
+    old = flint.ctx.prec
+    flint.ctx.prec = NODE_Z_PREC_BITS
+    try:
+        d3, d4, r2, r3 = (flint.arb(float(v)) for v in m.params4)
+        root = (((d3 - 1) ** 2 + r2**2) * ((d3 + 1) ** 2 + r2**2)).sqrt()
+        R = d4 * d4 + sphere * root
+        L = d3 * d3 + d4 * d4 + r2 * r2
+        m0 = -R + r2 * r2 + (R + 1 - L) ** 2 / 4
+        m1 = (L - R + 1) * d4 * r2
+        m2 = (L - R - 1) * d4 * d3
+        m3 = 2 * r2 * d3 * d4 * d4
+        m5 = d3 * d3 * d4 * d4
+        a0, b, dd, e0 = m5 - m2 + m0, -2 * m3 + 2 * m1, 2 * m3 + 2 * m1, m5 + m2 + m0
+        den = b * b - dd * dd
+        if 0 in den:
+            return 0
+        Z = (a0 * dd * dd - e0 * b * b) / den + r3 * r3
+        return 0 if 0 in Z else (1 if Z > 0 else -1)
+    finally:
+        flint.ctx.prec = old
+
+
 def node_points(m: Manipulator, tol: float = NODE_TOL) -> CuspPoints:
     """Nodes of the critical curves of ``m`` (``r3 != 0``): two distinct real double roots.
 
@@ -238,8 +269,9 @@ def node_points(m: Manipulator, tol: float = NODE_TOL) -> CuspPoints:
     ``(d3, d4, r2)`` at ``(R0, Z0)``; the point is kept when ``Z0 + r3^2 >=
     0`` (``z^2`` of the offset manipulator, clamped to 0 within ``tol``),
     ``rho^2 = R0 - Z0 > 0`` and the double roots are real and distinct, and
-    it is moved to ``R = R0 + r3^2``.  Each double root is lifted by the
-    unique lift of ``r3 != 0``.
+    it is moved to ``R = R0 + r3^2``.  Within the clamping band the sign of
+    ``z^2`` is decided by interval arithmetic, as for ``r3 = 0``.  Each
+    double root is lifted by the unique lift of ``r3 != 0``.
 
     Parameters
     ----------
@@ -271,6 +303,8 @@ def node_points(m: Manipulator, tol: float = NODE_TOL) -> CuspPoints:
         Z = Z0 + r3sq
         if Z < -tol * max(1.0, R) or R0 - Z0 <= 0.0:
             continue
+        if abs(Z) <= tol * max(1.0, R) and _node_z_sign(m, sphere) < 0:
+            continue  # rounding put a node that does not exist at z = 0
         Z = max(Z, 0.0)
         a, c, e = a0 + Z0, c0 + 2.0 * Z0, e0 + Z0
         scale = max(abs(a), abs(b), abs(c), abs(dd), abs(e)) ** 3
