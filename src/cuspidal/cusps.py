@@ -18,6 +18,26 @@ cusp when it lies on the singular curve with ``|cos theta2| < 1`` (so
 ``z^2 > 0``) and ``rho^2 > 0``; it gives two cusps ``(rho, +-z)`` of the
 section.  Along the critical curve parametrised by ``t``, ``dR/dt`` is
 proportional to ``S(t)``.
+
+With an offset ``r3 != 0`` (the paper's future work) ``r3`` enters ``P`` only
+through ``L + r3^2``, and ``P(t; R + r3^2, Z + r3^2; r3) = P(t; R, Z; 0)``:
+the offset translates the ``(R, Z)`` picture.  ``E1, E2`` and their resultant
+are unchanged, so **the cusp polynomial is the same sextic** ``S(t)`` for
+every ``r3`` (verified in :func:`cuspidal.symbolic.cusp_polynomial_r3`); only
+the admissibility changes.  In the chart ``psi = theta2 - phi(theta3)`` of
+:mod:`cuspidal.kinematics` the singular set is ``cos psi = g(theta3) = -A s3 /
+(W D)`` (``W^2 = A^2 + r3^2``, ``D = d3 s3 - r2 c3``) and a root is a cusp when
+``|g| < 1``, i.e. when the polynomial of degree 8 (see
+:func:`cusp_admissibility`)::
+
+    H(t) = (1 + t^2)^4 (W^2 D^2 - A^2 s3^2)
+         = a(t)^2 q1(t) q2(t) + r3^2 Dt(t)^2 (1 + t^2)^2 > 0
+
+with ``a = (1 + t^2) A``, ``Dt = (1 + t^2) D`` and ``q1, q2`` of
+:func:`_admissible_bounds` (``H`` is ``(1 + t^2)^4 (Z + r3^2)`` of the r3 = 0
+critical curve, ``Z`` continued to negative values).  The admissible set grows
+with ``r3^2``: the number of cusps never decreases with ``|r3|`` and depends on
+``r3^2`` only.
 The nodes are in :mod:`cuspidal.nodes`.
 """
 from __future__ import annotations
@@ -35,10 +55,11 @@ from .tolerances import (
     CUSP_REAL_ROOT_TOL,
     SEXTIC_POLISH_ITERATIONS,
 )
-from .validation import check_supported, positive_array
+from .validation import check_supported, positive_array, real_array
 
 __all__ = [
     "cusp_sextic",
+    "cusp_admissibility",
     "count_cusps",
     "CuspPoints",
     "cusp_points",
@@ -67,6 +88,42 @@ def cusp_sextic(d3: ArrayLike, d4: ArrayLike, r2: ArrayLike) -> np.ndarray:
         ],
         axis=-1,
     )
+
+
+def _polymul(p: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """Product of batched polynomials (last axis, highest power first)."""
+    n, k = p.shape[-1], q.shape[-1]
+    out = np.zeros(np.broadcast_shapes(p.shape[:-1], q.shape[:-1]) + (n + k - 1,))
+    for i in range(n):
+        out[..., i:i + k] += p[..., i:i + 1] * q
+    return out
+
+
+def cusp_admissibility(d3: ArrayLike, d4: ArrayLike, r2: ArrayLike, r3: ArrayLike = 0.0) -> np.ndarray:
+    """Coefficients of ``H(t)`` (degree 8, highest power first), shape ``(..., 9)``.
+
+    A real root ``t`` of :func:`cusp_sextic` gives two cusps when ``H(t) >
+    0`` (see the module docstring): ``H = a^2 q1 q2 + r3^2 Dt^2 (1 + t^2)^2``
+    with ``a = (d3 - d4) t^2 + d3 + d4``, ``Dt = r2 t^2 + 2 d3 t - r2``,
+    ``q1 = Dt - 2 t`` and ``q2 = Dt + 2 t``.  Its leading coefficient
+    ``r2^2 ((d3 - d4)^2 + r3^2)`` is > 0 when ``r3 != 0``.
+
+    Parameters
+    ----------
+    d3, d4, r2, r3 : array_like
+        Broadcastable manipulator parameters (``r3`` the signed offset).
+    """
+    d3, d4, r2, r3 = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (d3, d4, r2, r3)))
+    zero = np.zeros_like(d3)
+    a = np.stack([d3 - d4, zero, d3 + d4], axis=-1)
+    Dt = np.stack([r2, 2.0 * d3, -r2], axis=-1)
+    q1 = np.stack([r2, 2.0 * (d3 - 1.0), -r2], axis=-1)
+    q2 = np.stack([r2, 2.0 * (d3 + 1.0), -r2], axis=-1)
+    one_t2 = np.stack([zero + 1.0, zero, zero + 1.0], axis=-1)
+    first = _polymul(_polymul(a, a), _polymul(q1, q2))
+    d2 = _polymul(Dt, Dt)
+    second = _polymul(d2, _polymul(one_t2, one_t2))
+    return first + (r3 * r3)[..., None] * second
 
 
 def _cusp_candidates(d3, d4, r2, imag_tol: float = CUSP_REAL_ROOT_TOL):
@@ -100,6 +157,52 @@ def _cusp_candidates(d3, d4, r2, imag_tol: float = CUSP_REAL_ROOT_TOL):
     return t, th3, c2, A, B, ok
 
 
+def _sextic_roots(d3, d4, r2, imag_tol: float = CUSP_REAL_ROOT_TOL):
+    """Roots ``t`` of the sextic (``inf`` on ``lead_S``) and which are real."""
+    c = cusp_sextic(d3, d4, r2)
+    lead0 = np.abs(c[..., 0]) <= CUSP_LEAD_ZERO_TOL * np.max(np.abs(c), axis=-1)
+    roots = np.empty(c.shape[:-1] + (6,), dtype=complex)
+    if np.any(~lead0):
+        roots[~lead0] = batch_roots(c[~lead0])
+    if np.any(lead0):
+        roots[lead0, :5] = batch_roots(c[lead0][..., 1:])
+        roots[lead0, 5] = np.inf
+    with np.errstate(invalid="ignore"):
+        real = np.abs(roots.imag) <= imag_tol * (1.0 + np.abs(roots))
+    real |= np.isinf(roots.real)
+    return roots.real, real
+
+
+def _offset_singular_data(d3, d4, r2, r3, th3):
+    """``A, B, W, phi, g`` on the singular set at ``theta3`` (offset chart).
+
+    ``cos psi = g = -A s3 / (W D)``, ``theta2 = psi + phi``, ``phi =
+    atan2(r3, A)``; broadcasting ``(...)`` parameters against ``(..., k)``
+    angles.
+    """
+    s3, c3 = np.sin(th3), np.cos(th3)
+    A = d3[..., None] + d4[..., None] * c3
+    B = r2[..., None] + d4[..., None] * s3
+    r3 = r3[..., None]
+    W = np.sqrt(A * A + r3 * r3)
+    D = d3[..., None] * s3 - r2[..., None] * c3
+    with np.errstate(divide="ignore", invalid="ignore"):
+        g = -A * s3 / (W * D)
+    return A, B, W, np.arctan2(r3, A), g
+
+
+def _cusp_candidates_r3(d3, d4, r2, r3, imag_tol: float = CUSP_REAL_ROOT_TOL):
+    """Real roots of ``S`` with their offset-chart data and admissibility."""
+    d3, d4, r2, r3 = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (d3, d4, r2, r3)))
+    t, real = _sextic_roots(d3, d4, r2, imag_tol)
+    th3 = 2.0 * np.arctan(t)
+    A, B, W, phi, g = _offset_singular_data(d3, d4, r2, r3, th3)
+    with np.errstate(invalid="ignore", over="ignore"):  # g = inf: not admissible
+        rho2 = (1.0 + W * g) ** 2 + B * B
+        ok = real & np.isfinite(g) & (np.abs(g) < 1.0) & (rho2 > 0.0)
+    return t, th3, g, phi, ok
+
+
 def _admissible_bounds(d3, d4, r2):
     """Ends of the admissible ``t`` intervals, where ``|cos theta2| < 1``.
 
@@ -121,7 +224,7 @@ def _admissible_bounds(d3, d4, r2):
     return a2, a1, b2, b1
 
 
-def count_cusps(d3: ArrayLike, d4: ArrayLike, r2: ArrayLike) -> np.ndarray:
+def count_cusps(d3: ArrayLike, d4: ArrayLike, r2: ArrayLike, r3: ArrayLike = 0.0) -> np.ndarray:
     """Number of cusp points in the section ``(rho >= 0, z)``, vectorized.
 
     Twice the number of real roots of the sextic :func:`cusp_sextic` in the
@@ -134,18 +237,26 @@ def count_cusps(d3: ArrayLike, d4: ArrayLike, r2: ArrayLike) -> np.ndarray:
     ----------
     d3, d4, r2 : array_like
         Broadcastable arrays of manipulator parameters (lengths over ``d2``).
+    r3 : array_like, optional
+        The offset (any finite real, broadcastable; default 0, the paper's
+        family).  Where ``r3 != 0`` the same sextic is counted on the set
+        ``H(t) > 0`` of :func:`cusp_admissibility`, split at the real roots
+        of ``H`` (companion eigenvalues; ``H > 0`` beyond its extreme roots,
+        its sign alternating at each one); the count depends on ``r3^2``
+        only.
 
     Returns
     -------
     ndarray of int
-        Shape ``np.broadcast(d3, d4, r2).shape``.
+        Shape ``np.broadcast(d3, d4, r2, r3).shape``.
 
     Raises
     ------
     TypeError
         If a parameter holds non-real values.
     ValueError
-        If a value is not finite and > 0, or outside the supported range
+        If ``r3`` holds NaN or an infinity (the message names ``r3``), or a
+        length is not finite and > 0, or outside the supported range
         ``[SUPPORTED_MIN, SUPPORTED_MAX]`` of :mod:`cuspidal.tolerances` (the
         message names the parameter, the index of the first bad entry and
         the range), or the parameters do not broadcast.
@@ -161,22 +272,66 @@ def count_cusps(d3: ArrayLike, d4: ArrayLike, r2: ArrayLike) -> np.ndarray:
 
     >>> count_cusps([2.0, 0.21], [1.5, 0.05], [1.0, 0.1]).tolist()
     [4, 0]
+
+    An offset ``r3`` never removes cusps; a large one can add some:
+
+    >>> count_cusps(2.0, 1.5, 1.0, r3=[0.0, 0.3, -0.3]).tolist()
+    [4, 4, 4]
     """
     d3, d4, r2 = (positive_array(n, v) for n, v in (("d3", d3), ("d4", d4), ("r2", r2)))
+    r3 = real_array("r3", r3, "finite real numbers (signed offsets divided by d2; 0 is the "
+                    "paper's family)")
     try:
-        d3, d4, r2 = np.broadcast_arrays(d3, d4, r2)
+        d3, d4, r2, r3 = np.broadcast_arrays(d3, d4, r2, r3)
     except ValueError as exc:
-        raise ValueError(f"d3, d4, r2 must broadcast; got shapes {d3.shape}, {d4.shape}, "
-                         f"{r2.shape}") from exc
+        raise ValueError(f"d3, d4, r2, r3 must broadcast; got shapes {d3.shape}, {d4.shape}, "
+                         f"{r2.shape}, {r3.shape}") from exc
     for name, v in (("d3", d3), ("d4", d4), ("r2", r2)):
         check_supported(name, v)
     shape = d3.shape
-    d3, d4, r2 = d3.ravel(), d4.ravel(), r2.ravel()
+    d3, d4, r2, r3 = d3.ravel(), d4.ravel(), r2.ravel(), r3.ravel()
     out = np.empty(d3.shape, dtype=int)
     for lo in range(0, len(out), COUNT_CHUNK):  # bounded memory for long arrays
         sl = slice(lo, lo + COUNT_CHUNK)
-        out[sl] = _count_cusps_flat(d3[sl], d4[sl], r2[sl])
+        off = r3[sl] != 0.0
+        if not np.any(off):  # the paper's family: the unchanged code path
+            out[sl] = _count_cusps_flat(d3[sl], d4[sl], r2[sl])
+            continue
+        part = np.empty(len(off), dtype=int)
+        if not np.all(off):
+            part[~off] = _count_cusps_flat(d3[sl][~off], d4[sl][~off], r2[sl][~off])
+        part[off] = _count_cusps_flat_r3(d3[sl][off], d4[sl][off], r2[sl][off], r3[sl][off])
+        out[sl] = part
     return out.reshape(shape)
+
+
+def _count_cusps_flat_r3(d3: np.ndarray, d4: np.ndarray, r2: np.ndarray,
+                         r3: np.ndarray) -> np.ndarray:
+    """:func:`count_cusps` on validated 1-d arrays with ``r3 != 0``."""
+    with np.errstate(all="ignore"):  # ill-conditioned rows are redone below
+        chain, ok = sturm_chain(cusp_sextic(d3, d4, r2))
+    h = cusp_admissibility(d3, d4, r2, r3)
+    h = h / np.max(np.abs(h), axis=-1, keepdims=True)
+    roots = batch_roots(h)
+    real = np.abs(roots.imag) <= CUSP_REAL_ROOT_TOL * (1.0 + np.abs(roots))
+    b = np.sort(np.where(real, roots.real, np.inf), axis=-1)  # real roots first, padded
+    nreal = real.sum(axis=-1)
+    inf = np.full((len(d3), 1), np.inf)
+    ends = np.concatenate([-inf, b, inf], axis=-1)  # e_0 = -inf, the roots, +inf padding
+    with np.errstate(all="ignore"):
+        v = [sign_variations(chain, ends[:, j]) for j in range(10)]
+    # H > 0 on (-inf, e_1] (even degree, leading coefficient > 0) and its sign
+    # alternates at each real root: the admissible intervals are
+    # (e_j, e_{j+1}] for even j; past the last root both ends are +inf (no
+    # roots counted).  An odd number of real roots found (a near-double pair
+    # split by the tolerance) is redone below.
+    n = sum(v[j] - v[j + 1] for j in range(0, 9, 2))
+    out = 2 * n
+    bad = ~ok | (nreal % 2 == 1)
+    if np.any(bad):
+        *_, adm = _cusp_candidates_r3(d3[bad], d4[bad], r2[bad], r3[bad])
+        out[bad] = 2 * adm.sum(axis=-1)
+    return out
 
 
 def _count_cusps_flat(d3: np.ndarray, d4: np.ndarray, r2: np.ndarray) -> np.ndarray:
@@ -263,8 +418,13 @@ def cusp_points(m: Manipulator) -> CuspPoints:
     >>> cp = cusp_points(Manipulator(2, 1.5, 1))    # paper, Figure 1
     >>> len(cp)
     4
+
+    With an offset ``r3 != 0`` the configurations are ``theta3 = 2 atan t``,
+    ``theta2 = phi(theta3) +- arccos g(theta3)`` (module docstring).
     """
     check_manipulator(m)
+    if m.r3 != 0.0:
+        return _cusp_points_r3(m)
     t, th3, c2, A, B, ok = _cusp_candidates(m.d3, m.d4, m.r2)
     thetas = []
     for ti in t[ok]:
@@ -275,6 +435,24 @@ def cusp_points(m: Manipulator) -> CuspPoints:
         th2 = np.arccos(np.clip(c2i, -1.0, 1.0))
         for sgn in (1.0, -1.0):
             thetas.append((0.0, sgn * th2, th3i))
+    theta = np.array(thetas, dtype=float).reshape(-1, 3)
+    pts = _section(fk(m, theta)) if len(theta) else np.empty((0, 2))
+    order = np.lexsort((pts[:, 0], pts[:, 1])) if len(pts) else np.empty(0, int)
+    return CuspPoints(pts[order], theta[order])
+
+
+def _cusp_points_r3(m: Manipulator) -> CuspPoints:
+    """:func:`cusp_points` for ``r3 != 0``."""
+    t, th3, g, phi, ok = _cusp_candidates_r3(m.d3, m.d4, m.r2, m.r3)
+    thetas = []
+    d3, d4, r2, r3 = (np.array([v]) for v in m.params4)
+    for ti in t[ok]:
+        ti = _polish_sextic(m, ti)
+        th3i = 2.0 * np.arctan(ti)
+        _, _, _, phi_i, g_i = _offset_singular_data(d3, d4, r2, r3, np.array([th3i]))
+        psi = float(np.arccos(np.clip(g_i.item(), -1.0, 1.0)))
+        for sgn in (1.0, -1.0):
+            thetas.append((0.0, phi_i.item() + sgn * psi, th3i))
     theta = np.array(thetas, dtype=float).reshape(-1, 3)
     pts = _section(fk(m, theta)) if len(theta) else np.empty((0, 2))
     order = np.lexsort((pts[:, 0], pts[:, 1])) if len(pts) else np.empty(0, int)
