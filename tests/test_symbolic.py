@@ -160,3 +160,131 @@ def test_critical_curve_R_Z():
     assert sp.rem(sp.numer(sp.together(dR)), Sx, S.t) == 0
     assert sp.rem(sp.numer(sp.together(sp.diff(rz["Z"], S.t))), Sx, S.t) == 0
     assert sp.expand(sp.cancel(rz["R"] - rz["Z"] - rz["rho2"])) == 0
+
+
+# ---------------------------------------------------------------------------
+# the offset r3 (issue 14)
+# ---------------------------------------------------------------------------
+PARAMS4 = (S.d3, S.d4, S.r2, S.r3)
+
+
+def test_fk_r3_matches_numeric_mdh_product():
+    rng = np.random.default_rng(1401)
+    f = sp.lambdify((S.theta1, S.theta2, S.theta3, *PARAMS4),
+                    list(symbolic.forward_kinematics_r3()), "numpy")
+    for _ in range(20):
+        th = rng.uniform(-np.pi, np.pi, 3)
+        d3, d4, r2 = rng.uniform(0.1, 3.0, 3)
+        r3 = rng.uniform(-2.0, 2.0)
+        T = (
+            kinematics.mdh_transform(0.0, 0.0, th[0], 0.0)
+            @ kinematics.mdh_transform(-np.pi / 2, 1.0, th[1], r2)
+            @ kinematics.mdh_transform(np.pi / 2, d3, th[2], r3)
+        )
+        p = T @ np.array([d4, 0.0, 0.0, 1.0])
+        assert_allclose(f(*th, d3, d4, r2, r3), p[:3], atol=1e-12)
+        assert_allclose(kinematics.Manipulator(d3, d4, r2, r3).fk(th), p[:3], atol=1e-12)
+
+
+def test_det_jacobian_r3_against_finite_differences():
+    rng = np.random.default_rng(1402)
+    d = symbolic.det_jacobian_r3()
+    f = sp.lambdify((S.theta2, S.theta3, *PARAMS4), d["det"], "numpy")
+    h = 1e-6
+    for _ in range(10):
+        d3, d4, r2 = rng.uniform(0.1, 3.0, 3)
+        r3 = rng.uniform(-2.0, 2.0)
+        m = kinematics.Manipulator(d3, d4, r2, r3)
+        th = rng.uniform(-np.pi, np.pi, 3)
+        J = np.empty((3, 3))
+        for k in range(3):
+            e = np.zeros(3)
+            e[k] = h
+            J[:, k] = (m.fk(th + e) - m.fk(th - e)) / (2 * h)
+        assert_allclose(f(th[1], th[2], d3, d4, r2, r3), np.linalg.det(J), atol=1e-7)
+        assert_allclose(m.det_jacobian(th[1], th[2]), np.linalg.det(J), atol=1e-7)
+    # the factor A = d3 + d4 c3 is gone: one factor depends on the angles,
+    # and on the former lines A = 0 det J is d3 r3 s2 B (zero at points only)
+    _, factors = d["factors"]
+    angles = {S.theta2, S.theta3}
+    assert sum(1 for fac, _m in factors if fac.free_symbols & angles) == 1
+    B = S.r2 + S.d4 * sp.sin(S.theta3)
+    assert sp.expand(d["on_F1"] - S.d3 * S.r3 * sp.sin(S.theta2) * B) == 0
+    assert sp.expand(d["det"].subs(S.r3, 0) - symbolic.det_jacobian(factored=False)) == 0
+
+
+def test_quartic_r3_vanishes_on_fk_and_matches_kinematics():
+    rng = np.random.default_rng(1403)
+    P, co = symbolic.quartic_r3()
+    assert P.degree() == 4
+    f = sp.lambdify((S.t, S.R, S.Z, *PARAMS4), P.as_expr(), "numpy")
+    fco = sp.lambdify((S.R, S.Z, *PARAMS4), [co[k] for k in "abcde"], "numpy")
+    for _ in range(10):
+        d3, d4, r2 = rng.uniform(0.1, 3.0, 3)
+        r3 = rng.uniform(-2.0, 2.0)
+        m = kinematics.Manipulator(d3, d4, r2, r3)
+        th = rng.uniform(-3.0, 3.0, 3)
+        x, y, z = m.fk(th)
+        R, Z = x * x + y * y + z * z, z * z
+        scale = np.abs(m.quartic_coefficients(R, Z)).max() * (1 + abs(np.tan(th[2] / 2))) ** 4
+        assert abs(f(np.tan(th[2] / 2), R, Z, d3, d4, r2, r3)) < 1e-9 * scale
+        assert_allclose(fco(R, Z, d3, d4, r2, r3), m.quartic_coefficients(R, Z), rtol=1e-10, atol=1e-9)
+    # only L -> L + r3^2 changes: P(R, Z; r3) = P(R - r3^2, Z - r3^2; 0)
+    P0 = symbolic.quartic()[0].as_expr()
+    shifted = P.as_expr().subs({S.R: S.R + S.r3**2, S.Z: S.Z + S.r3**2}, simultaneous=True)
+    assert sp.expand(shifted - P0) == 0
+
+
+def test_cusp_polynomial_r3_is_the_sextic_and_H_is_z2_on_the_singular_set():
+    sext = symbolic.cusp_polynomial_r3()
+    assert not sext.as_expr().has(S.r3)
+    rng = np.random.default_rng(1404)
+    adm = symbolic.cusp_admissibility_r3()
+    fH = sp.lambdify((S.t, *PARAMS4), adm["H"].as_expr(), "numpy")
+    fS = sp.lambdify((S.t, *PARAMS), sext.as_expr(), "numpy")
+    from scipy.optimize import brentq
+
+    from cuspidal.cusps import cusp_admissibility
+    for _ in range(6):
+        d3, d4, r2 = rng.uniform(0.2, 2.5, 3)
+        r3 = rng.uniform(-1.5, 1.5)
+        m = kinematics.Manipulator(d3, d4, r2, r3)
+        assert_allclose([fS(t, d3, d4, r2) for t in (-1.3, 0.2, 2.0)],
+                        [np.polyval(cusp_sextic_numeric(d3, d4, r2), t) for t in (-1.3, 0.2, 2.0)],
+                        rtol=1e-10)
+        # H / ((1 + t^2)^4 D^2) is z^2 at the singular points of theta3, found
+        # here by bracketing det J in theta2 (no formula for the singular set)
+        for th3 in rng.uniform(-3.0, 3.0, 6):
+            t = np.tan(th3 / 2)
+            D = d3 * np.sin(th3) - r2 * np.cos(th3)
+            grid = np.linspace(-np.pi, np.pi, 721)
+            vals = m.det_jacobian(grid, th3)
+            H = fH(t, d3, d4, r2, r3)
+            assert_allclose(H, np.polyval(cusp_admissibility(d3, d4, r2, r3), t), rtol=1e-9,
+                            atol=1e-12)
+            roots = [brentq(lambda a: m.det_jacobian(a, th3), grid[i], grid[i + 1], xtol=1e-14)
+                     for i in np.flatnonzero(np.sign(vals[:-1]) * np.sign(vals[1:]) < 0)]
+            if not roots:
+                assert H < 0  # no singular point at this theta3: z^2 would be < 0
+                continue
+            for a in roots:
+                z = m.fk([0.0, a, th3])[2]
+                assert_allclose(H / ((1 + t * t) ** 4 * D * D), z * z, rtol=1e-7, atol=1e-9)
+
+
+def test_symmetries_r3_numerically():
+    sym = symbolic.symmetries_r3()
+    assert all(v == 0 for k, v in sym.items() if k != "theta2_to_minus_theta2_alone")
+    rng = np.random.default_rng(1405)
+    for _ in range(10):
+        d3, d4, r2 = rng.uniform(0.1, 3.0, 3)
+        r3 = rng.uniform(-2.0, 2.0)
+        m, mm = kinematics.Manipulator(d3, d4, r2, r3), kinematics.Manipulator(d3, d4, r2, -r3)
+        th = rng.uniform(-np.pi, np.pi, 3)
+        p, q = m.fk(th), mm.fk(th * np.array([1, -1, 1]))
+        assert_allclose([np.hypot(*q[:2]), q[2]], [np.hypot(*p[:2]), -p[2]], atol=1e-12)
+        A = d3 + d4 * np.cos(th[2])
+        phi = np.arctan2(r3, A)
+        p2 = m.fk([th[0], 2 * phi - th[1], th[2]])
+        assert_allclose([np.hypot(*p2[:2]), p2[2]], [np.hypot(*p[:2]), -p[2]], atol=1e-12)
+        assert_allclose(m.det_jacobian(2 * phi - th[1], th[2]), m.det_jacobian(th[1], th[2]), atol=1e-12)
