@@ -464,8 +464,9 @@ def det_jacobian_r3() -> dict:
         s_i]`` -- ``d4`` times one irreducible factor (the factor ``A = d3 +
         d4 c3`` of ``r3 = 0`` is gone);
         ``on_F1``: ``det J`` on the former lines ``A = 0`` (``c3 = -d3/d4``):
-        ``d4 r3 s2 (d3 s3 - r2 c3)``, zero only at isolated points, so the
-        lines are not singular any more.
+        ``d3 r3 s2 B`` (``B = r2 + d4 s3``), zero only at isolated points
+        unless ``B = 0`` there too (``d4^2 = d3^2 + r2^2``), so the lines are
+        not singular any more.
 
     Raises
     ------
@@ -492,7 +493,7 @@ def det_jacobian_r3() -> dict:
            "at r3 = 0 det J must be the paper's")
     on_f1 = sp.factor(det.subs(S.c3, -_d3 / _d4))
     _check(sp.simplify(on_f1 - _d4 * _r3 * S.s2 * (_d3 * S.s3 + _r2 * _d3 / _d4)) == 0,
-           "on A = 0, det J must be d4 r3 s2 (d3 s3 - r2 c3)")
+           "on A = 0, det J must be d3 r3 s2 B")
     return {
         "det": _poly_to_trig(det),
         "closed": _poly_to_trig(closed),
