@@ -5,12 +5,21 @@ import numpy as np
 
 
 def torus_image(m, n: int):
-    """Images (rho, z) of an (n+1) x (n+1) grid of the torus (theta2, theta3)."""
+    """Images (rho, z) of an (n+1) x (n+1) grid of the torus (theta2, theta3).
+
+    With an offset ``r3`` the forward kinematics of the modified-DH chain with
+    ``theta1 = 0``: the end point in frame 2 is ``(A, -r3, d4 s3)``, so
+    ``x = 1 + A c2 + r3 s2``, ``y = B``, ``z = -A s2 + r3 c2``.
+    """
     th = np.linspace(-np.pi, np.pi, n + 1)
     t2, t3 = np.meshgrid(th, th, indexing="ij")
     A = m.d3 + m.d4 * np.cos(t3)
     B = m.r2 + m.d4 * np.sin(t3)
-    return np.stack([np.hypot(1.0 + A * np.cos(t2), B), -A * np.sin(t2)], axis=-1)
+    r3 = getattr(m, "r3", 0.0)
+    if r3 == 0.0:
+        return np.stack([np.hypot(1.0 + A * np.cos(t2), B), -A * np.sin(t2)], axis=-1)
+    x = 1.0 + A * np.cos(t2) + r3 * np.sin(t2)
+    return np.stack([np.hypot(x, B), -A * np.sin(t2) + r3 * np.cos(t2)], axis=-1)
 
 
 def preimage_count(m, points, n: int = 1500) -> np.ndarray:

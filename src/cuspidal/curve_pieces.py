@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import offset_pieces
 from .cusps import cusp_points
 from .kinematics import Manipulator
 from .singularities import arc_point, f2_cos_theta2, f2_theta3
@@ -53,7 +54,13 @@ class Piece:
 
 
 def abs_z(m: Manipulator, th2, branch):
-    """``(rho, |z|)`` of the point of F2 branch ``branch`` at ``theta2 = th2``."""
+    """``(rho, |z|)`` of the point of F2 branch ``branch`` at ``theta2 = th2``.
+
+    With ``r3 != 0`` the pieces are parametrised by ``theta3`` instead
+    (:func:`cuspidal.offset_pieces.abs_z`).
+    """
+    if m.r3 != 0.0:
+        return offset_pieces.abs_z(m, th2, branch)
     rho, z, _ = arc_point(m, th2, branch)
     return rho, np.abs(z)
 
@@ -64,7 +71,12 @@ def _on_branch(m: Manipulator, th2: float, th3: float, k: int) -> bool:
 
 
 def breakpoints(m: Manipulator) -> list[np.ndarray]:
-    """theta2 in [0, pi] where |z| along each branch may turn (per branch)."""
+    """theta2 in [0, pi] where |z| along each branch may turn (per branch).
+
+    With ``r3 != 0``: ``theta3`` per arc (:func:`cuspidal.offset_pieces.breakpoints`).
+    """
+    if m.r3 != 0.0:
+        return offset_pieces.breakpoints(m)
     out = [[0.0, np.pi / 2.0, np.pi], [0.0, np.pi / 2.0, np.pi]]
     # cusps
     cp = cusp_points(m)
@@ -87,7 +99,13 @@ def breakpoints(m: Manipulator) -> list[np.ndarray]:
 
 
 def monotone_pieces(m: Manipulator) -> list[Piece]:
-    """The pieces between consecutive :func:`breakpoints` of both branches."""
+    """The pieces between consecutive :func:`breakpoints` of both branches.
+
+    With ``r3 != 0``: the pieces of :func:`cuspidal.offset_pieces.monotone_pieces`
+    (``branch`` is the arc's number, ``a, b`` are values of ``theta3``).
+    """
+    if m.r3 != 0.0:
+        return [Piece(*p) for p in offset_pieces.monotone_pieces(m)]
     pieces = []
     for k, bp in enumerate(breakpoints(m)):
         _, zb = abs_z(m, bp, k)

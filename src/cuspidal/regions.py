@@ -21,6 +21,7 @@ from .ik import exact_n_ik, n_ik
 from .kinematics import Manipulator, check_manipulator
 from .nodes import node_points
 from .numerics import UnionFind
+from .offset_pieces import crossing_levels
 from .tolerances import (
     EVENT_DECIMALS,
     EVENT_MERGE_TOL,
@@ -362,6 +363,8 @@ def workspace_regions(m: Manipulator) -> Regions:
     lv = [0.0] + [p.za for p in pieces] + [p.zb for p in pieces]
     nodes = node_points(m)
     lv += [abs(float(z)) for z in nodes.z]
+    if m.r3 != 0.0:  # the crossings of the pieces, found directly (offset_pieces)
+        lv += crossing_levels(m, [(p.branch, p.a, p.b, p.za, p.zb) for p in pieces])
     levels, slab_pieces, mids, band_rho, order = _sweep(m, pieces, lv)
     nsl = len(levels)
     owners, S, counts = _sample_bands(m, levels, mids, band_rho)

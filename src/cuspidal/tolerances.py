@@ -127,6 +127,29 @@ PIECE_MIN_LENGTH = 1e-13
 #: Bisection steps locating a piece's crossing with a level: 54 halvings of
 #: an interval of length <= pi reach the spacing of doubles.
 CROSS_BISECTIONS = 54
+#: (offset r3 != 0, :mod:`cuspidal.offset_pieces`) A root ``w`` of the
+#: polynomial of a trigonometric polynomial is taken for a real zero
+#: ``theta = arg w`` when ``||w| - 1|`` is below this: simple real zeros lie on
+#: the circle to rounding (about 1e-13), a near-double one may be a complex
+#: pair off it by the square root of its separation; an extra zero is
+#: harmless (one more curve piece, or a fold whose sign test drops it).
+OFFSET_UNIT_CIRCLE_TOL = 1e-4
+#: Newton steps polishing those zeros (from about 1e-13 to the spacing of doubles).
+OFFSET_POLISH_ITERATIONS = 4
+#: Interior points of each offset curve piece at which the monotonicity of
+#: ``|z|`` is checked (a missed turning point raises instead of ordering wrongly).
+OFFSET_MONOTONE_CHECKS = 16
+#: Steps of ``|z|`` smaller than this (relative to ``max(1, |z|)``) count as
+#: flat in that check: rounding of ``sqrt(F) / |D|`` near a turning point.
+OFFSET_FOLD_VALUE_TOL = 1e-12
+#: Levels of the grid on which the crossings of the offset curve pieces are
+#: looked for (:func:`cuspidal.offset_pieces.crossing_levels`): two crossings
+#: of one pair closer than 1/400 of the section's height (a near-tangency of
+#: two critical curves) are not separated there.
+OFFSET_CROSSING_GRID = 401
+#: At most this many steps of regula falsi (Illinois) locate such a crossing
+#: from its grid bracket (superlinear: about ten reach 1e-15 of the height).
+OFFSET_CROSSING_ITERATIONS = 30
 #: Bisection steps locating a crossing of two pieces inside a slab.
 SWAP_BISECTIONS = 50
 #: The ``rho`` of curve points on one event line are rounded to this many

@@ -1,0 +1,374 @@
+"""The critical curves of a manipulator with an offset ``r3 != 0``, cut into
+pieces of monotone height.
+
+With ``r3 != 0`` the singular set of the torus is, in the chart
+``psi = theta2 - phi(theta3)`` (``phi = atan2(r3, A)``), the graph
+``cos psi = g(theta3) = -A s3 / (W D)`` over the ``theta3``-intervals where
+``|g| <= 1`` (``A = d3 + d4 c3``, ``B = r2 + d4 s3``, ``D = d3 s3 - r2 c3``,
+``W^2 = A^2 + r3^2``).  The upper half of the section (``z >= 0``) is the
+branch ``psi = -arccos g``, and there (``W g = -A s3 / D``)::
+
+    rho^2 = (1 - A s3 / D)^2 + B^2,     z^2 = F / D^2,
+    F(theta3) = (A^2 + r3^2) D^2 - A^2 s3^2,
+
+so the upper half of the critical curves is the curve ``theta3 -> (rho, z)``
+over the *arcs* where ``F >= 0`` (its ends, the folds ``F = 0``, lie on
+``z = 0``; with no fold the arc is the whole circle, a closed curve).  Both
+depend on ``r3^2`` only.  ``z^2`` turns where ``N = F' D - 2 F D'`` vanishes
+(the cusps are among these points: there the image velocity vanishes), so
+the arcs cut at the roots of ``N`` are pieces on which ``|z|`` is monotone,
+the pieces that the sweep of :mod:`cuspidal.regions` needs.
+
+The roots of the trigonometric polynomials ``F`` (degree 4) and ``N``
+(degree 5) are found as the roots on the unit circle of the polynomials in
+``w = exp(i theta3)`` whose coefficients are the exact discrete Fourier
+coefficients of the sampled functions, then Newton-polished.  An extra
+breakpoint is harmless (one more piece); a fold is kept only where ``F``
+changes sign, decided by its value between consecutive roots.
+
+Pieces are returned as plain tuples ``(arc, a, b, za, zb)`` (``theta3`` runs
+from ``a`` to ``b``, unwrapped, ``a < b``); :mod:`cuspidal.curve_pieces`
+wraps them into its ``Piece``.
+"""
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from .kinematics import Manipulator, check_manipulator
+from .tolerances import (
+    CROSS_BISECTIONS,
+    LEVEL_TOL,
+    OFFSET_CROSSING_GRID,
+    OFFSET_FOLD_VALUE_TOL,
+    OFFSET_MONOTONE_CHECKS,
+    OFFSET_POLISH_ITERATIONS,
+    OFFSET_UNIT_CIRCLE_TOL,
+    PIECE_MIN_LENGTH,
+    OFFSET_CROSSING_ITERATIONS,
+)
+
+__all__ = [
+    "section_point",
+    "abs_z",
+    "fold_function",
+    "height_turn_function",
+    "trig_roots",
+    "arcs",
+    "breakpoints",
+    "monotone_pieces",
+    "fold_gap",
+    "crossing_levels",
+]
+
+#: Samples of one period for the discrete Fourier coefficients (exact for the
+#: degrees 4 and 5 of ``F`` and ``N``, any number > 2 * 5 would do).
+_FFT_SAMPLES = 32
+
+
+def _require_offset(m: Manipulator) -> None:
+    check_manipulator(m)
+    if m.r3 == 0.0:
+        raise ValueError("r3 must be != 0 here (the offset's critical curves); r3 = 0 is "
+                         "cuspidal.curve_pieces")
+
+
+def _parts(m: Manipulator, th3):
+    t = np.asarray(th3, dtype=float)
+    c3, s3 = np.cos(t), np.sin(t)
+    A = m.d3 + m.d4 * c3
+    B = m.r2 + m.d4 * s3
+    D = m.d3 * s3 - m.r2 * c3
+    return c3, s3, A, B, D
+
+
+def fold_function(m: Manipulator, th3: ArrayLike) -> np.ndarray:
+    """``F(theta3) = (A^2 + r3^2) D^2 - A^2 s3^2``: ``>= 0`` where ``|g| <= 1``.
+
+    The singular set has points above ``theta3`` iff ``F >= 0``; its zeros
+    are the folds of the singular curves (``psi = 0`` or ``pi``, ``z = 0``).
+    """
+    _, s3, A, _, D = _parts(m, th3)
+    return (A * A + m.r3 * m.r3) * D * D - A * A * s3 * s3
+
+
+def height_turn_function(m: Manipulator, th3: ArrayLike) -> np.ndarray:
+    """``N = F' D - 2 F D'``, of the sign of ``d(z^2)/d theta3`` times ``D^3``.
+
+    ``z^2 = F / D^2`` along the upper half of the critical curves, so ``|z|``
+    is monotone between consecutive zeros of ``N`` (the cusps are among them).
+    """
+    c3, s3, A, _, D = _parts(m, th3)
+    dA = -m.d4 * s3
+    dD = m.d3 * c3 + m.r2 * s3
+    W2 = A * A + m.r3 * m.r3
+    F = W2 * D * D - A * A * s3 * s3
+    dF = 2 * A * dA * D * D + 2 * W2 * D * dD - 2 * A * dA * s3 * s3 - 2 * A * A * s3 * c3
+    return dF * D - 2 * F * dD
+
+
+def section_point(m: Manipulator, th3: ArrayLike):
+    """``(rho, z)`` of the upper-half critical point above ``theta3`` (``z >= 0``).
+
+    Meaningful on the arcs (``F >= 0``); ``z`` is clamped to 0 outside.
+    """
+    _, s3, A, B, D = _parts(m, th3)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        rho = np.hypot(1.0 - A * s3 / D, B)
+        z = np.sqrt(np.maximum(fold_function(m, th3), 0.0)) / np.abs(D)
+    return rho, z
+
+
+def abs_z(m: Manipulator, th3: ArrayLike, branch=0):
+    """:func:`section_point` with the signature of :func:`cuspidal.curve_pieces.abs_z`
+    (``branch``, the arc's number, does not enter)."""
+    return section_point(m, th3)
+
+
+def _fourier(fn, m: Manipulator) -> np.ndarray:
+    th = 2.0 * np.pi * np.arange(_FFT_SAMPLES) / _FFT_SAMPLES
+    return np.fft.fft(fn(m, th)) / _FFT_SAMPLES
+
+
+def trig_roots(fn, m: Manipulator, degree: int) -> np.ndarray:
+    """The real zeros in ``[-pi, pi)`` of the trigonometric polynomial ``fn(m, .)``.
+
+    ``fn`` has degree ``degree`` in ``(cos, sin)``; its Fourier coefficients
+    ``c_k`` (``|k| <= degree``) are read from :data:`_FFT_SAMPLES` samples,
+    the zeros are the roots ``w`` of ``sum c_k w^(k + degree)`` within
+    :data:`~cuspidal.tolerances.OFFSET_UNIT_CIRCLE_TOL` of the unit circle
+    (a near-double real zero may be a close complex pair: kept), polished by
+    Newton's method on ``fn`` (the polished value is kept only if it moved
+    less than the root's distance to its neighbours).  Sorted.
+    """
+    c = _fourier(fn, m)
+    k = np.arange(-degree, degree + 1)
+    coeffs = c[k % _FFT_SAMPLES]
+    poly = coeffs[::-1]  # highest power (k = degree) first
+    scale = np.max(np.abs(poly))
+    if scale == 0.0:
+        return np.empty(0)
+    nz = np.flatnonzero(np.abs(poly) > 1e-15 * scale)
+    poly = poly[nz[0]: nz[-1] + 1]
+    w = np.roots(poly) if len(poly) > 1 else np.empty(0, complex)
+    near = np.abs(np.abs(w) - 1.0) <= OFFSET_UNIT_CIRCLE_TOL
+    th = np.angle(w[near])
+    for _ in range(OFFSET_POLISH_ITERATIONS):
+        e = np.exp(1j * np.outer(th, k))
+        f = np.real(e @ coeffs)
+        df = np.real(e @ (1j * k * coeffs))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            step = np.where(np.abs(df) > 0, f / df, 0.0)
+        step = np.clip(step, -1e-3, 1e-3)  # a near-double zero: do not jump away
+        th = th - step
+    th = np.angle(np.exp(1j * th))
+    return np.sort(th)
+
+
+def _fold_roots(m: Manipulator) -> np.ndarray:
+    return trig_roots(fold_function, m, 4)
+
+
+def arcs(m: Manipulator) -> list[tuple[float, float]]:
+    """The ``theta3``-intervals ``(a, b)`` (unwrapped, ``a < b <= a + 2 pi``) where ``F >= 0``.
+
+    Each is an arc of the upper half of the critical curves, from a fold to
+    the next one (both on ``z = 0``), or the whole circle ``(-pi, pi)`` when
+    ``F > 0`` everywhere (a closed curve).  Consecutive roots of ``F`` between
+    which ``F`` keeps its sign (a spurious root, or a double one) are merged.
+
+    Raises
+    ------
+    ValueError
+        If ``r3 == 0`` (see :mod:`cuspidal.curve_pieces`).
+    """
+    _require_offset(m)
+    r = _fold_roots(m)
+    if len(r) == 0:
+        mid = fold_function(m, 0.0)
+        return [(-np.pi, np.pi)] if mid > 0 else []
+    ext = np.concatenate([r, [r[0] + 2.0 * np.pi]])
+    mids = 0.5 * (ext[:-1] + ext[1:])
+    pos = fold_function(m, mids) > 0
+    if np.all(pos):
+        return [(-np.pi, np.pi)]
+    # runs of consecutive positive intervals, starting after a negative one
+    n = len(r)
+    s = int(np.flatnonzero(~pos)[0])
+    out: list[tuple[float, float]] = []
+    run = None
+    for i in range(1, n + 1):
+        j = (s + i) % n
+        off = 2.0 * np.pi * ((s + i) // n)
+        if pos[j]:
+            run = (ext[j] + off if run is None else run[0], ext[j + 1] + off)
+        elif run is not None:
+            out.append(run)
+            run = None
+    # start every arc in [-pi, pi)
+    out = [(float(a - 2.0 * np.pi * np.floor((a + np.pi) / (2.0 * np.pi))),
+            float(b - 2.0 * np.pi * np.floor((a + np.pi) / (2.0 * np.pi)))) for a, b in out]
+    out.sort()
+    return out
+
+
+def fold_gap(m: Manipulator) -> float:
+    """Smallest ``|F| / max|F|`` at the critical points of ``F`` near zero.
+
+    Near 0 when two folds nearly coincide (the singular curves nearly touch:
+    a change of the aspects and of the critical curves' topology); used by
+    :func:`cuspidal.classify.classify` to flag such manipulators as
+    degenerate.  ``inf`` when ``F`` has no critical point (impossible) .
+    """
+    _require_offset(m)
+    crit = trig_roots(_fold_derivative, m, 4)
+    if len(crit) == 0:
+        return float("inf")
+    th = np.linspace(-np.pi, np.pi, 257)
+    scale = float(np.max(np.abs(fold_function(m, th))))
+    return float(np.min(np.abs(fold_function(m, crit)))) / scale
+
+
+def _fold_derivative(m: Manipulator, th3):
+    c3, s3, A, _, D = _parts(m, th3)
+    dA = -m.d4 * s3
+    dD = m.d3 * c3 + m.r2 * s3
+    W2 = A * A + m.r3 * m.r3
+    return 2 * A * dA * D * D + 2 * W2 * D * dD - 2 * A * dA * s3 * s3 - 2 * A * A * s3 * c3
+
+
+def breakpoints(m: Manipulator) -> list[np.ndarray]:
+    """Per arc of :func:`arcs`, the sorted ``theta3`` where ``|z|`` may turn (ends included)."""
+    _require_offset(m)
+    turns = trig_roots(height_turn_function, m, 5)
+    out = []
+    for a, b in arcs(m):
+        inner = [t + 2.0 * np.pi * kk for t in turns for kk in (-1, 0, 1, 2)]
+        inner = [t for t in inner if a + PIECE_MIN_LENGTH < t < b - PIECE_MIN_LENGTH]
+        out.append(np.unique(np.array([a, *inner, b])))
+    return out
+
+
+def monotone_pieces(m: Manipulator) -> list[tuple[int, float, float, float, float]]:
+    """Pieces ``(arc, a, b, za, zb)`` between consecutive :func:`breakpoints`.
+
+    Checks that ``|z|`` is monotone on every piece at
+    :data:`~cuspidal.tolerances.OFFSET_MONOTONE_CHECKS` interior points.
+
+    Raises
+    ------
+    ValueError
+        If ``r3 == 0``.
+    RuntimeError
+        If ``|z|`` is not monotone on a piece (a turning point of the height
+        was missed: the manipulator is very near a degenerate one).
+    """
+    out = []
+    closed = arcs(m) == [(-np.pi, np.pi)]
+    for k, bp in enumerate(breakpoints(m)):
+        _, zb = section_point(m, bp)
+        if not closed:  # the ends are folds, on z = 0 exactly (sqrt(F) would make 1e-7 of rounding)
+            zb[0] = zb[-1] = 0.0
+        for i in range(len(bp) - 1):
+            a, b = float(bp[i]), float(bp[i + 1])
+            if b - a <= PIECE_MIN_LENGTH:
+                continue
+            ts = np.linspace(a, b, OFFSET_MONOTONE_CHECKS + 2)
+            zs = section_point(m, ts)[1]
+            dz = np.diff(zs)
+            tol = OFFSET_FOLD_VALUE_TOL * max(1.0, float(np.max(zs)))
+            if np.any(dz > tol) and np.any(dz < -tol):
+                raise RuntimeError(f"|z| is not monotone on a critical-curve piece of {m} "
+                                   f"(theta3 in [{a:.6g}, {b:.6g}]): a turning point was missed")
+            out.append((k, a, b, float(zb[i]), float(zb[i + 1])))
+    return out
+
+
+def _rho_at(m: Manipulator, a, b, inc, level) -> np.ndarray:
+    """``rho`` where pieces (arrays ``a, b, inc``) meet ``|z| = level`` (vectorised bisection)."""
+    lo, hi = np.array(a, dtype=float), np.array(b, dtype=float)
+    lev2 = np.asarray(level, dtype=float) ** 2
+    d3, d4, r2, r32 = m.d3, m.d4, m.r2, m.r3 * m.r3
+    for _ in range(CROSS_BISECTIONS):
+        mid = 0.5 * (lo + hi)
+        c3, s3 = np.cos(mid), np.sin(mid)
+        A = d3 + d4 * c3
+        D = d3 * s3 - r2 * c3
+        A2, D2 = A * A, D * D
+        below = (A2 + r32) * D2 - A2 * s3 * s3 < lev2 * D2  # z^2 = F / D^2 < level^2
+        right = below == inc
+        lo = np.where(right, mid, lo)
+        hi = np.where(right, hi, mid)
+    return section_point(m, 0.5 * (lo + hi))[0]
+
+
+def crossing_levels(m: Manipulator, pieces=None) -> list[float]:
+    """Levels ``z > 0`` where two pieces of :func:`monotone_pieces` cross (the nodes).
+
+    Every piece's ``rho`` is found on a grid of
+    :data:`~cuspidal.tolerances.OFFSET_CROSSING_GRID` levels over the section's
+    height and at the ends of each pair's common range; a change of the sign
+    of the difference of two pieces' ``rho`` between consecutive levels is one
+    crossing, located by bisection in ``z``.  (Two crossings of one pair
+    between two grid levels, a near-tangency, are not seen here; the sweep's
+    own check of the order inside each slab is the last safety net.)  Used by
+    :func:`cuspidal.regions.workspace_regions` as extra event levels, so that
+    the sweep does not depend on the node computation alone.
+    """
+    _require_offset(m)
+    ps = monotone_pieces(m) if pieces is None else [tuple(p) for p in pieces]
+    if len(ps) < 2:
+        return []
+    P = np.array([p[1:] for p in ps], dtype=float)  # a, b, za, zb
+    zlo, zhi = np.minimum(P[:, 2], P[:, 3]), np.maximum(P[:, 2], P[:, 3])
+    inc = P[:, 3] >= P[:, 2]
+    grid = np.linspace(0.0, float(zhi.max()), OFFSET_CROSSING_GRID)
+    V = np.unique(np.concatenate([grid, zlo, zhi]))
+    n = len(ps)
+    inside = (V[None, :] >= zlo[:, None]) & (V[None, :] <= zhi[:, None])
+    I, K = np.nonzero(inside)
+    rho = np.full(inside.shape, np.nan)
+    rho[I, K] = _rho_at(m, P[I, 0], P[I, 1], inc[I], V[K])
+    scale = max(1.0, float(np.nanmax(np.abs(rho))))
+    out: list[float] = []
+    brackets = []
+    for i in range(n):
+        for j in range(i + 1, n):
+            both = np.flatnonzero(inside[i] & inside[j])
+            if len(both) < 2:
+                continue
+            d = rho[i, both] - rho[j, both]
+            s = np.where(np.abs(d) <= LEVEL_TOL * scale, 0.0, np.sign(d))
+            idx = np.flatnonzero(s != 0)
+            for u, v in zip(idx[:-1], idx[1:]):
+                if s[u] != s[v]:
+                    brackets.append((i, j, V[both[u]], V[both[v]], d[u], d[v]))
+    if not brackets:
+        return out
+    bi = np.array([b[0] for b in brackets])
+    bj = np.array([b[1] for b in brackets])
+    lo, hi, flo, fhi = (np.array([b[k] for b in brackets], dtype=float) for k in (2, 3, 4, 5))
+
+    def f(z):
+        return _rho_at(m, P[bi, 0], P[bi, 1], inc[bi], z) - _rho_at(m, P[bj, 0], P[bj, 1], inc[bj], z)
+
+    # the Illinois variant of regula falsi: superlinear, the bracket kept
+    side = np.zeros(len(lo), dtype=int)
+    for _ in range(OFFSET_CROSSING_ITERATIONS):
+        with np.errstate(divide="ignore", invalid="ignore"):
+            x = hi - fhi * (hi - lo) / (fhi - flo)
+        bad = ~np.isfinite(x) | (x <= np.minimum(lo, hi)) | (x >= np.maximum(lo, hi))
+        x = np.where(bad, 0.5 * (lo + hi), x)
+        fx = f(x)
+        left = np.sign(fx) == np.sign(flo)  # the root is in (x, hi)
+        flo_new = np.where(left, fx, flo)
+        fhi_new = np.where(left, fhi, fx)
+        # Illinois: halve the value of the end kept twice in a row
+        fhi_new = np.where(left & (side == 1), 0.5 * fhi_new, fhi_new)
+        flo_new = np.where(~left & (side == -1), 0.5 * flo_new, flo_new)
+        side = np.where(left, 1, -1)
+        lo, hi = np.where(left, x, lo), np.where(left, hi, x)
+        flo, fhi = flo_new, fhi_new
+        if np.all(np.abs(hi - lo) <= LEVEL_TOL * max(1.0, float(zhi.max())) * 1e-2):
+            break
+    return [float(v) for v in 0.5 * (lo + hi)]
