@@ -11,6 +11,7 @@ from . import surfaces, tolerances
 from .aspects import aspects
 from .cusps import count_cusps
 from .kinematics import Manipulator
+from .offset_degeneracy import offset_events
 from .regions import workspace_regions
 from .singularities import homotopy_class, is_generic, singular_curves
 from .tolerances import SIDE_DISTANCES, SUPPORTED_MAX, SUPPORTED_MIN
@@ -26,6 +27,8 @@ __all__ = [
     "SURFACES",
     "DEGENERACY_TOL",
     "UnresolvedError",
+    "check_offset_supported",
+    "OFFSET_SIDES_NOTE",
 ]
 
 #: Width of the text of :meth:`Classification.__str__` (a layout choice, not a tolerance).
@@ -130,6 +133,16 @@ class Classification:
         :attr:`sides_note` says why).
     sides_note : str or None
         How the sides were found (distance along the normal) or why not.
+    r3 : float
+        The offset (0 for the paper's family).  With ``r3 != 0`` (the paper's
+        future work) ``generic`` and ``homotopy`` are read from the singular
+        arcs (:mod:`cuspidal.offset`), and ``surfaces_on`` / ``degenerate``
+        name the near-coincident events of the manipulator's own critical
+        curves (:func:`cuspidal.offset_degeneracy.offset_events`: the
+        separating surfaces of the four-parameter family are not known in
+        closed form); ``sides`` is then None.  ``as_dict`` (and the JSON)
+        has the key ``r3``, after ``r2``, only when ``r3 != 0``, so the
+        output of ``r3 = 0`` is unchanged.
     """
 
     d3: float
@@ -150,6 +163,7 @@ class Classification:
     surfaces_on: tuple[str, ...] = ()
     sides: tuple[Classification, Classification] | None = None
     sides_note: str | None = None
+    r3: float = 0.0
 
     @property
     def kind(self) -> str:
@@ -159,6 +173,10 @@ class Classification:
     def as_dict(self) -> dict:
         """A JSON-ready dictionary."""
         d = asdict(self)
+        r3 = d.pop("r3")
+        if r3 != 0.0:  # the key only with an offset, after r2: the output of r3 = 0 is unchanged
+            d = {k: v for key, val in d.items()
+                 for k, v in ([(key, val), ("r3", r3)] if key == "r2" else [(key, val)])}
         d["region_counts"] = list(self.region_counts)
         d["surfaces_on"] = list(self.surfaces_on)
         d["sides"] = None if self.sides is None else [s.as_dict() for s in self.sides]
@@ -171,7 +189,8 @@ class Classification:
     def __str__(self) -> str:
         cls = self.homotopy if self.homotopy else ("n.g." if not self.generic else "-")
         lines = [
-            f"manipulator   d3 = {self.d3:g}, d4 = {self.d4:g}, r2 = {self.r2:g} (d2 = 1)",
+            f"manipulator   d3 = {self.d3:g}, d4 = {self.d4:g}, r2 = {self.r2:g}"
+            + (f", r3 = {self.r3:g}" if self.r3 != 0.0 else "") + " (d2 = 1)",
             f"cuspidal      {'yes' if self.cuspidal else 'no'} ({self.n_cusps} cusp points)",
             f"IK solutions  {self.kind} (at most {self.n_ik_max})",
             f"generic       {'yes' if self.generic else 'no'}",
@@ -198,7 +217,8 @@ class Classification:
     def summary(self) -> str:
         """One line: the manipulator and its class."""
         cls = self.homotopy if self.homotopy else ("n.g." if not self.generic else "-")
-        return (f"d3 = {self.d3:.12g}, d4 = {self.d4:.12g}, r2 = {self.r2:.12g}: "
+        r3 = f", r3 = {self.r3:.12g}" if self.r3 != 0.0 else ""
+        return (f"d3 = {self.d3:.12g}, d4 = {self.d4:.12g}, r2 = {self.r2:.12g}{r3}: "
                 f"{self.n_cusps} cusps, {self.kind}, {'generic' if self.generic else 'non-generic'}, "
                 f"aspects {self.n_aspects_merged} ({self.n_aspects} strict), homotopy {cls}, "
                 f"{self.n_nodes} nodes, regions {list(self.region_counts)}, "
@@ -282,7 +302,11 @@ def classify(m: Manipulator | tuple) -> Classification:
 
     Parameters
     ----------
-    m : Manipulator or (d3, d4, r2)
+    m : Manipulator or (d3, d4, r2) or (d3, d4, r2, r3)
+        With an offset ``r3 != 0`` (the paper's future work) the same fields
+        are computed on the singular arcs of :mod:`cuspidal.offset`; the
+        degeneracy is then read from the manipulator's own critical curves
+        (:func:`cuspidal.offset_degeneracy.offset_events`).
 
     Returns
     -------
@@ -291,12 +315,13 @@ def classify(m: Manipulator | tuple) -> Classification:
     Raises
     ------
     TypeError
-        If ``m`` is neither a Manipulator nor a triple of lengths.
+        If ``m`` is neither a Manipulator nor a triple (or quadruple) of lengths.
     ValueError
         If a length is not a finite real > 0, or outside the supported range
         ``[SUPPORTED_MIN, SUPPORTED_MAX] = [1e-5, 1e5]`` of
         :mod:`cuspidal.tolerances` (the message names the parameter and the
-        range).
+        range); if ``r3`` is not a finite real, or ``r3 != 0`` with ``|r3|``
+        outside that range.
     UnresolvedError
         If the singular curves or the workspace regions cannot be resolved
         (very near a separating surface, or at extreme ratios of the
@@ -312,12 +337,16 @@ def classify(m: Manipulator | tuple) -> Classification:
     (4, 'quaternary', True, '2(1,0)')
     """
     if not isinstance(m, Manipulator):
-        if isinstance(m, (str, bytes)) or not isinstance(m, (tuple, list, np.ndarray)) or len(m) != 3:
-            raise TypeError(f"m must be a Manipulator or a triple (d3, d4, r2); got {m!r} "
-                            f"of type {type(m).__name__}")
+        if isinstance(m, (str, bytes)) or not isinstance(m, (tuple, list, np.ndarray)) \
+                or len(m) not in (3, 4):
+            raise TypeError(f"m must be a Manipulator or a triple (d3, d4, r2) (or (d3, d4, r2, r3)); "
+                            f"got {m!r} of type {type(m).__name__}")
         m = Manipulator(*m)
     for name in ("d3", "d4", "r2"):
         check_supported(name, getattr(m, name))
+    if m.r3 != 0.0:
+        check_offset_supported(m.r3)
+        return _classify_offset(m)
     try:
         c = _classify_point(m)
     except UnresolvedError as exc:
@@ -395,6 +424,75 @@ def _sides(m: Manipulator, on: tuple[str, ...]):
         return out, (f"at distance {delta:.1e} along the normal of the surface p = 0, "
                      f"p = {poly} (sides certified by exact signs)")
     return None, "; ".join(tried)
+
+
+def check_offset_supported(r3: float) -> None:
+    """Raise :class:`ValueError` unless ``r3 = 0`` or ``|r3|`` is in the supported range.
+
+    The same range ``[SUPPORTED_MIN, SUPPORTED_MAX]`` as the lengths, for the
+    same reason (the floating-point sweep); ``r3`` itself is any finite real
+    (:func:`cuspidal.validation.validate_offset`), of either sign.
+    """
+    if r3 != 0.0 and not SUPPORTED_MIN <= abs(r3) <= SUPPORTED_MAX:
+        raise ValueError(f"r3 must be 0 or of absolute value in the supported range "
+                         f"[{SUPPORTED_MIN:g}, {SUPPORTED_MAX:g}] (lengths over d2; outside it the "
+                         f"floating-point computations are not trustworthy); got {r3!r}")
+
+
+#: The note of a degenerate manipulator with an offset (no sides are computed).
+OFFSET_SIDES_NOTE = ("r3 != 0: no sides computed (the separating surfaces of the four-parameter "
+                     "family are not known in closed form)")
+
+
+def _unresolved_offset(m: Manipulator, problem: str, events: tuple[str, ...]):
+    near = f"; near-coincident events: {', '.join(events)}" if events else ""
+    raise UnresolvedError(
+        f"the workspace of {m} could not be resolved ({problem}){near}; r3 != 0: the separating "
+        "surfaces of the four-parameter family are not known in closed form, so the manipulator "
+        "is not put in a class", surfaces_on=events)
+
+
+def _classify_offset(m: Manipulator) -> Classification:
+    """The classification of ``m`` with ``r3 != 0`` (no sides: see :data:`OFFSET_SIDES_NOTE`)."""
+    try:
+        events = offset_events(m)
+    except (RuntimeError, ValueError) as exc:  # the arcs or pieces could not be built
+        _unresolved_offset(m, str(exc), ())
+    try:
+        asp = aspects(m)
+        generic = is_generic(m)
+        n_cusps = int(count_cusps(m.d3, m.d4, m.r2, m.r3))
+        regions = workspace_regions(m)
+    except RuntimeError as exc:  # a consistency check of the crossings or of the sweep failed
+        _unresolved_offset(m, str(exc), events)
+    if n_cusps > 0 and regions.n_ik_max < 4:
+        _unresolved_offset(m, "it has cusps but no region with four solutions was found", events)
+    n_ik_max = regions.n_ik_max
+    homotopy = homotopy_class(singular_curves(m)) if generic and n_ik_max == 4 else None
+    degenerate = events[0] if events else None
+    if degenerate is None and asp.tangency:
+        degenerate = "tangency of singular curves"
+    return Classification(
+        d3=m.d3,
+        d4=m.d4,
+        r2=m.r2,
+        n_cusps=n_cusps,
+        n_nodes=len(regions.nodes),
+        n_aspects=asp.n_aspects,
+        n_aspects_merged=asp.n_aspects_merged,
+        generic=generic,
+        n_ik_max=n_ik_max,
+        homotopy=homotopy,
+        void=regions.void,
+        n_regions=regions.n_regions,
+        region_counts=tuple(regions.counts()),
+        cuspidal=n_cusps > 0,
+        degenerate=degenerate,
+        surfaces_on=events,
+        sides=None,
+        sides_note=OFFSET_SIDES_NOTE if events else None,
+        r3=m.r3,
+    )
 
 
 def _classify_point(m: Manipulator) -> Classification:

@@ -1,6 +1,7 @@
 """The ``cuspidal`` command.
 
-* ``cuspidal classify --d3 2 --d4 1.5 --r2 1 [--json]``: classify one manipulator;
+* ``cuspidal classify --d3 2 --d4 1.5 --r2 1 [--r3 X] [--json]``: classify one
+  manipulator (``--r3``: the offset of the paper's future work, default 0);
 * ``cuspidal data {cells,table4,sweep,atlas,split,all} [--workers N]``: recompute
   the files of ``data/`` (``make data`` runs ``cuspidal data all``).
 
@@ -15,10 +16,10 @@ import re
 import sys
 
 from . import __version__, atlas, cad, cellsweep, comparison, examples, paths, tables
-from .classify import classify
+from .classify import check_offset_supported, classify
 from .kinematics import Manipulator
 from .tolerances import SUPPORTED_MAX, SUPPORTED_MIN
-from .validation import check_supported, validate_length
+from .validation import check_supported, validate_length, validate_offset
 
 __all__ = ["DATA_TARGETS", "CELLS_COLUMNS", "JSON_SCHEMA", "EXIT_USAGE", "EXIT_COMPUTE",
            "write_cells_csv", "write_data", "build_parser", "main"]
@@ -26,6 +27,8 @@ __all__ = ["DATA_TARGETS", "CELLS_COLUMNS", "JSON_SCHEMA", "EXIT_USAGE", "EXIT_C
 #: Version of the layout of ``cuspidal classify --json`` (the key ``schema``):
 #: ``{"schema", "version", **Classification.as_dict()}``.  Raised when a key
 #: is removed or changes meaning; 2 added ``surfaces_on`` and ``sides``.
+#: The key ``r3`` (after ``r2``) appears only with ``--r3`` not 0: an added
+#: key, the output of ``r3 = 0`` unchanged, so the schema stays 2.
 JSON_SCHEMA = 2
 #: Exit status for bad arguments (argparse's own).
 EXIT_USAGE = 2
@@ -114,6 +117,20 @@ def _length(name: str):
     return parse
 
 
+def _offset(text: str) -> float:
+    """``--r3``: any finite real written in decimal (0, or ``|r3|`` in the supported range)."""
+    if not _NUMBER.fullmatch(text):
+        raise argparse.ArgumentTypeError(
+            f"r3 must be a finite real number written in decimal (e.g. 0.3, -0.3 or 2e-3); got {text!r}"
+        )
+    try:
+        value = validate_offset("r3", float(text))
+        check_offset_supported(value)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+    return value
+
+
 class _Once(argparse.Action):
     """Store the value, refusing a second occurrence of the option."""
 
@@ -134,6 +151,7 @@ _EPILOG = """\
 example:
   cuspidal classify --d3 2 --d4 1.5 --r2 1          (the paper's Figure 1)
   cuspidal classify --d3 2 --d4 1.5 --r2 1 --json   (JSON, keys schema, version, ...)
+  cuspidal classify --d3 2 --d4 1.5 --r2 1 --r3 0.3 (with an offset r3, the future work)
 
 exit status:
   0  success
@@ -157,6 +175,9 @@ def build_parser() -> argparse.ArgumentParser:
     for name in ("d3", "d4", "r2"):
         c.add_argument(f"--{name}", type=_length(name), required=True, action=_Once,
                        metavar="X", help=f"{name}/d2, a decimal number in {supported}")
+    c.add_argument("--r3", type=_offset, action=_Once, metavar="X",
+                   help=f"r3/d2, the offset along the third joint axis: a decimal number, 0 (the "
+                        f"default, the paper's family) or of absolute value in {supported}")
     c.add_argument("--json", action="store_true", help="print the classification as JSON")
     d = sub.add_parser("data", help="recompute the files of data/", epilog=_EPILOG,
                        formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -166,7 +187,7 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
-_LENGTH_OPTIONS = ("--d3", "--d4", "--r2")
+_LENGTH_OPTIONS = ("--d3", "--d4", "--r2", "--r3")
 
 
 def _join_negative_values(argv: list[str]) -> list[str]:
@@ -203,7 +224,8 @@ def main(argv: list[str] | None = None) -> int:
         for path in written:
             print(f"wrote {path}")
         return 0
-    m = Manipulator(d3=args.d3, d4=args.d4, r2=args.r2)  # the values are checked by the parser
+    r3 = 0.0 if args.r3 is None else args.r3
+    m = Manipulator(d3=args.d3, d4=args.d4, r2=args.r2, r3=r3)  # the values are checked by the parser
     try:
         result = classify(m)
     except Exception as exc:  # noqa: BLE001 - any failure is one line, exit 3

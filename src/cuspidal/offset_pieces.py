@@ -12,19 +12,19 @@ branch ``psi = -arccos g``, and there (``W g = -A s3 / D``)::
     F(theta3) = (A^2 + r3^2) D^2 - A^2 s3^2,
 
 so the upper half of the critical curves is the curve ``theta3 -> (rho, z)``
-over the *arcs* where ``F >= 0`` (its ends, the folds ``F = 0``, lie on
-``z = 0``; with no fold the arc is the whole circle, a closed curve).  Both
-depend on ``r3^2`` only.  ``z^2`` turns where ``N = F' D - 2 F D'`` vanishes
-(the cusps are among these points: there the image velocity vanishes), so
-the arcs cut at the roots of ``N`` are pieces on which ``|z|`` is monotone,
-the pieces that the sweep of :mod:`cuspidal.regions` needs.
+over the *arcs* where ``F >= 0`` (:func:`cuspidal.offset.singular_arcs`; their
+ends, the folds ``F = 0``, lie on ``z = 0``).  Both depend on ``r3^2`` only.
+``|z|`` is monotone between the breakpoints of
+:func:`cuspidal.offset.arc_breakpoints` (exact roots; the cusps are among
+them), which cut the arcs into the pieces the sweep of
+:mod:`cuspidal.regions` needs; :func:`crossing_levels` gives the levels
+where two pieces cross (the nodes), found directly from the pieces.
 
-The roots of the trigonometric polynomials ``F`` (degree 4) and ``N``
-(degree 5) are found as the roots on the unit circle of the polynomials in
-``w = exp(i theta3)`` whose coefficients are the exact discrete Fourier
-coefficients of the sampled functions, then Newton-polished.  An extra
-breakpoint is harmless (one more piece); a fold is kept only where ``F``
-changes sign, decided by its value between consecutive roots.
+:func:`fold_gap` measures how near two folds are to merging (the singular
+curves about to touch): the critical values of ``F`` are found as the roots
+on the unit circle of the polynomial in ``w = exp(i theta3)`` whose
+coefficients are the exact discrete Fourier coefficients of ``F'``
+(:func:`trig_roots`).
 
 Pieces are returned as plain tuples ``(arc, a, b, za, zb)`` (``theta3`` runs
 from ``a`` to ``b``, unwrapped, ``a < b``); :mod:`cuspidal.curve_pieces`
@@ -36,6 +36,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .kinematics import Manipulator, check_manipulator
+from .offset import arc_breakpoints, singular_arcs
 from .tolerances import (
     CROSS_BISECTIONS,
     LEVEL_TOL,
@@ -52,13 +53,13 @@ __all__ = [
     "section_point",
     "abs_z",
     "fold_function",
-    "height_turn_function",
     "trig_roots",
     "arcs",
     "breakpoints",
     "monotone_pieces",
     "fold_gap",
     "crossing_levels",
+    "crossing_points",
 ]
 
 #: Samples of one period for the discrete Fourier coefficients (exact for the
@@ -90,21 +91,6 @@ def fold_function(m: Manipulator, th3: ArrayLike) -> np.ndarray:
     """
     _, s3, A, _, D = _parts(m, th3)
     return (A * A + m.r3 * m.r3) * D * D - A * A * s3 * s3
-
-
-def height_turn_function(m: Manipulator, th3: ArrayLike) -> np.ndarray:
-    """``N = F' D - 2 F D'``, of the sign of ``d(z^2)/d theta3`` times ``D^3``.
-
-    ``z^2 = F / D^2`` along the upper half of the critical curves, so ``|z|``
-    is monotone between consecutive zeros of ``N`` (the cusps are among them).
-    """
-    c3, s3, A, _, D = _parts(m, th3)
-    dA = -m.d4 * s3
-    dD = m.d3 * c3 + m.r2 * s3
-    W2 = A * A + m.r3 * m.r3
-    F = W2 * D * D - A * A * s3 * s3
-    dF = 2 * A * dA * D * D + 2 * W2 * D * dD - 2 * A * dA * s3 * s3 - 2 * A * A * s3 * c3
-    return dF * D - 2 * F * dD
 
 
 def section_point(m: Manipulator, th3: ArrayLike):
@@ -165,51 +151,20 @@ def trig_roots(fn, m: Manipulator, degree: int) -> np.ndarray:
     return np.sort(th)
 
 
-def _fold_roots(m: Manipulator) -> np.ndarray:
-    return trig_roots(fold_function, m, 4)
-
-
 def arcs(m: Manipulator) -> list[tuple[float, float]]:
-    """The ``theta3``-intervals ``(a, b)`` (unwrapped, ``a < b <= a + 2 pi``) where ``F >= 0``.
+    """The ``theta3``-intervals ``(lo, hi)`` of the arcs (:func:`cuspidal.offset.singular_arcs`).
 
-    Each is an arc of the upper half of the critical curves, from a fold to
-    the next one (both on ``z = 0``), or the whole circle ``(-pi, pi)`` when
-    ``F > 0`` everywhere (a closed curve).  Consecutive roots of ``F`` between
-    which ``F`` keeps its sign (a spurious root, or a double one) are merged.
+    Each is the upper half of one critical curve, from a fold to the next one
+    (both on ``z = 0``), ``hi`` unwrapped (it may exceed ``pi``).
 
     Raises
     ------
     ValueError
-        If ``r3 == 0`` (see :mod:`cuspidal.curve_pieces`).
+        If ``r3 == 0`` (see :mod:`cuspidal.curve_pieces`), or on the
+        degenerate family ``d4^2 = d3^2 + r2^2`` without folds.
     """
     _require_offset(m)
-    r = _fold_roots(m)
-    if len(r) == 0:
-        mid = fold_function(m, 0.0)
-        return [(-np.pi, np.pi)] if mid > 0 else []
-    ext = np.concatenate([r, [r[0] + 2.0 * np.pi]])
-    mids = 0.5 * (ext[:-1] + ext[1:])
-    pos = fold_function(m, mids) > 0
-    if np.all(pos):
-        return [(-np.pi, np.pi)]
-    # runs of consecutive positive intervals, starting after a negative one
-    n = len(r)
-    s = int(np.flatnonzero(~pos)[0])
-    out: list[tuple[float, float]] = []
-    run = None
-    for i in range(1, n + 1):
-        j = (s + i) % n
-        off = 2.0 * np.pi * ((s + i) // n)
-        if pos[j]:
-            run = (ext[j] + off if run is None else run[0], ext[j + 1] + off)
-        elif run is not None:
-            out.append(run)
-            run = None
-    # start every arc in [-pi, pi)
-    out = [(float(a - 2.0 * np.pi * np.floor((a + np.pi) / (2.0 * np.pi))),
-            float(b - 2.0 * np.pi * np.floor((a + np.pi) / (2.0 * np.pi)))) for a, b in out]
-    out.sort()
-    return out
+    return [(a.lo, a.hi) for a in singular_arcs(m)]
 
 
 def fold_gap(m: Manipulator) -> float:
@@ -238,15 +193,10 @@ def _fold_derivative(m: Manipulator, th3):
 
 
 def breakpoints(m: Manipulator) -> list[np.ndarray]:
-    """Per arc of :func:`arcs`, the sorted ``theta3`` where ``|z|`` may turn (ends included)."""
+    """Per arc of :func:`arcs`, the sorted ``theta3`` where ``|z|`` may turn, ends included
+    (:func:`cuspidal.offset.arc_breakpoints`: exact roots)."""
     _require_offset(m)
-    turns = trig_roots(height_turn_function, m, 5)
-    out = []
-    for a, b in arcs(m):
-        inner = [t + 2.0 * np.pi * kk for t in turns for kk in (-1, 0, 1, 2)]
-        inner = [t for t in inner if a + PIECE_MIN_LENGTH < t < b - PIECE_MIN_LENGTH]
-        out.append(np.unique(np.array([a, *inner, b])))
-    return out
+    return arc_breakpoints(m)
 
 
 def monotone_pieces(m: Manipulator) -> list[tuple[int, float, float, float, float]]:
@@ -264,11 +214,9 @@ def monotone_pieces(m: Manipulator) -> list[tuple[int, float, float, float, floa
         was missed: the manipulator is very near a degenerate one).
     """
     out = []
-    closed = arcs(m) == [(-np.pi, np.pi)]
     for k, bp in enumerate(breakpoints(m)):
         _, zb = section_point(m, bp)
-        if not closed:  # the ends are folds, on z = 0 exactly (sqrt(F) would make 1e-7 of rounding)
-            zb[0] = zb[-1] = 0.0
+        zb[0] = zb[-1] = 0.0  # the ends are folds, on z = 0 exactly (sqrt(F) makes 1e-7 of rounding)
         for i in range(len(bp) - 1):
             a, b = float(bp[i]), float(bp[i + 1])
             if b - a <= PIECE_MIN_LENGTH:
@@ -303,7 +251,13 @@ def _rho_at(m: Manipulator, a, b, inc, level) -> np.ndarray:
 
 
 def crossing_levels(m: Manipulator, pieces=None) -> list[float]:
-    """Levels ``z > 0`` where two pieces of :func:`monotone_pieces` cross (the nodes).
+    """Levels ``z`` where two pieces of :func:`monotone_pieces` cross (the nodes):
+    the second column of :func:`crossing_points`."""
+    return [float(v) for v in crossing_points(m, pieces)[:, 1]]
+
+
+def crossing_points(m: Manipulator, pieces=None) -> np.ndarray:
+    """Points ``(rho, z)``, ``z >= 0``, where two pieces of :func:`monotone_pieces` cross.
 
     Every piece's ``rho`` is found on a grid of
     :data:`~cuspidal.tolerances.OFFSET_CROSSING_GRID` levels over the section's
@@ -317,8 +271,9 @@ def crossing_levels(m: Manipulator, pieces=None) -> list[float]:
     """
     _require_offset(m)
     ps = monotone_pieces(m) if pieces is None else [tuple(p) for p in pieces]
+    none = np.empty((0, 2))
     if len(ps) < 2:
-        return []
+        return none
     P = np.array([p[1:] for p in ps], dtype=float)  # a, b, za, zb
     zlo, zhi = np.minimum(P[:, 2], P[:, 3]), np.maximum(P[:, 2], P[:, 3])
     inc = P[:, 3] >= P[:, 2]
@@ -330,7 +285,6 @@ def crossing_levels(m: Manipulator, pieces=None) -> list[float]:
     rho = np.full(inside.shape, np.nan)
     rho[I, K] = _rho_at(m, P[I, 0], P[I, 1], inc[I], V[K])
     scale = max(1.0, float(np.nanmax(np.abs(rho))))
-    out: list[float] = []
     brackets = []
     for i in range(n):
         for j in range(i + 1, n):
@@ -344,7 +298,7 @@ def crossing_levels(m: Manipulator, pieces=None) -> list[float]:
                 if s[u] != s[v]:
                     brackets.append((i, j, V[both[u]], V[both[v]], d[u], d[v]))
     if not brackets:
-        return out
+        return none
     bi = np.array([b[0] for b in brackets])
     bj = np.array([b[1] for b in brackets])
     lo, hi, flo, fhi = (np.array([b[k] for b in brackets], dtype=float) for k in (2, 3, 4, 5))
@@ -371,4 +325,7 @@ def crossing_levels(m: Manipulator, pieces=None) -> list[float]:
         flo, fhi = flo_new, fhi_new
         if np.all(np.abs(hi - lo) <= LEVEL_TOL * max(1.0, float(zhi.max())) * 1e-2):
             break
-    return [float(v) for v in 0.5 * (lo + hi)]
+    z = 0.5 * (lo + hi)
+    r = _rho_at(m, P[bi, 0], P[bi, 1], inc[bi], z)
+    out = np.column_stack([r, z])
+    return out[np.lexsort((out[:, 0], out[:, 1]))]

@@ -232,6 +232,15 @@ COUNT_CHUNK = 65536
 #: floating-point region sweep starts to fail, far above the rounding error of
 #: evaluating the polynomials (about ``1e-15`` relative).
 DEGENERACY_TOL = 1e-9
+#: (offset r3 != 0, :mod:`cuspidal.offset_degeneracy`) Two nodes or two cusps
+#: closer than this (relative to the section's height) are about to merge: two
+#: points merging on a separating surface separate like the square root of
+#: the distance to it, so this is about the square root of
+#: :data:`DEGENERACY_TOL`.
+OFFSET_MERGE_TOL = 3e-5
+#: A curve piece whose end is within this (relative) of a cusp's level ends at
+#: the cusp (the cusp and the breakpoint are two roundings of one root).
+OFFSET_CUSP_LEVEL_TOL = 1e-10
 
 #: Width of the rational interval, around an isolated real root of a CAD
 #: polynomial, whose midpoint is reported as the root's float value.  The
