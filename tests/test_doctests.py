@@ -10,6 +10,8 @@ MODULES = [
     "cuspidal.kinematics",
     "cuspidal.singularities",
     "cuspidal.offset",
+    "cuspidal.offset_ik",
+    "cuspidal.offset_features",
     "cuspidal.cusps",
     "cuspidal.ik",
     "cuspidal.nodes",
