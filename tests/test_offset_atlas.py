@@ -67,3 +67,43 @@ def test_cell_breaks():
             # some point changed by then (it may have become homogeneous again)
             assert b.counts[0.05] != (b.count0,)
         assert min(b.counts[1.0]) >= b.count0  # counts never decrease with |r3|
+
+
+def test_type_rows_match_classify():
+    from cuspidal import classify
+    from cuspidal.offset_atlas import TYPE_COLUMNS, type_rows
+
+    rows = type_rows("r2-0.5", 0.3, 2)
+    assert len(rows) == 4
+    for r in rows:
+        assert set(r) == set(TYPE_COLUMNS)
+        c = classify(Manipulator(r["d3"], r["d4"], r["r2"], 0.3))
+        assert (r["n_cusps"], r["n_ik_max"], r["generic"]) == (c.n_cusps, c.n_ik_max, c.generic)
+        assert r["n_cusps"] == count_cusps(r["d3"], r["d4"], r["r2"], 0.3)
+    with pytest.raises(ValueError, match="name must be"):
+        type_rows("nope", 0.3, 2)
+
+
+def test_committed_types_file():
+    """data/offset_atlas_types.csv: the cusp counts are count_cusps', and the
+    translation's consequences hold at every grid point: the numbers of cusps
+    and of solutions never decrease with |r3|."""
+    from cuspidal import atlas
+    from cuspidal.offset_atlas import read_types
+
+    types = read_types()
+    offs = sorted({off for _, off in types})
+    assert offs[0] == 0.0 and len(offs) >= 3
+    for name in atlas.SLICES:
+        prev = None
+        for off in offs:
+            d = types[(name, off)]
+            assert np.array_equal(d["n_cusps"], count_cusps(d["d3"], d["d4"], d["r2"], off))
+            ok = d["n_ik_max"] >= 0
+            if prev is not None:
+                both = ok & (prev["n_ik_max"] >= 0)
+                assert np.all(d["n_ik_max"][both] >= prev["n_ik_max"][both]), (name, off)
+                assert np.all(d["n_cusps"] >= prev["n_cusps"])
+            prev = d
+        lab = types[(name, 0.0)]
+        assert np.all(lab["i"] >= 0) and lab["i"].shape == lab["n_cusps"].shape

@@ -21,17 +21,28 @@ critical-value picture by ``r3^2`` in ``z^2``.
 the CAD cell of every grid point of ``data/atlas_*.csv`` and finds, per cell,
 the smallest ``|r3|`` at which its grid points stop having one number of
 cusps.
+
+The other properties need the region sweep of :func:`cuspidal.classify`
+(tens of milliseconds per manipulator), too slow for a chapter: they are
+precomputed on coarser grids by :func:`write_types` (``python -m
+cuspidal.offset_atlas``) into ``data/offset_atlas_types.csv`` and read back by
+:func:`read_types`.
 """
 from __future__ import annotations
 
+import argparse
+import multiprocessing as mp
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import atlas
-from .cusps import cusp_admissibility, cusp_sextic
+from . import atlas, paths, tables
+from .classify import classify
+from .cusps import count_cusps, cusp_admissibility, cusp_sextic
+from .kinematics import Manipulator
 from .numerics import batch_roots
+from .singularities import is_generic
 from .tolerances import CUSP_LEAD_ZERO_TOL, CUSP_REAL_ROOT_TOL
 from .validation import positive_array, real_array
 
@@ -41,6 +52,12 @@ __all__ = [
     "cusp_maps",
     "CellBreak",
     "cell_breaks",
+    "TYPE_COLUMNS",
+    "TYPES_FILE",
+    "type_row",
+    "type_rows",
+    "write_types",
+    "read_types",
 ]
 
 
@@ -220,3 +237,130 @@ def cell_breaks(r3_values: ArrayLike = (0.05, 0.3, 1.0)) -> list[CellBreak]:
         out.append(CellBreak(cell, len(rows), int(c0[0]), first, counts))
     out.sort(key=lambda b: (b.first_break, b.cell))
     return out
+
+
+# ---------------------------------------------------------------------------
+# the full classification on coarse grids (precomputed)
+# ---------------------------------------------------------------------------
+#: Columns of ``data/offset_atlas_types.csv``: the slice, the offset, the
+#: point, the label ``(i, j, k)`` of the CAD cell of ``r3 = 0`` holding it
+#: (:func:`cuspidal.atlas.cell_labels`, exact), and the fields of :func:`cuspidal.classify` read by the chapter;
+#: ``status`` is ``''``, ``'degenerate'`` (classify names a near-coincident
+#: event) or ``'sweep-failed'`` (the sweep raised; ``n_ik_max`` is ``-1``).
+TYPE_COLUMNS = ("slice", "r3", "d3", "r2", "d4", "i", "j", "k", "n_cusps", "n_ik_max", "generic", "homotopy",
+                "status")
+#: The file, in ``data/``.
+TYPES_FILE = "offset_atlas_types.csv"
+#: Grid coordinates are rounded to this many decimals so that the CSV text
+#: reads back to the same floats (as in :mod:`cuspidal.atlas`; not a tolerance).
+GRID_DECIMALS = 10
+
+
+def type_row(d3: float, d4: float, r2: float, r3: float) -> dict:
+    """The fields of :data:`TYPE_COLUMNS` (without slice and point) of one manipulator."""
+    m = Manipulator(d3, d4, r2, r3)
+    try:
+        c = classify(m)
+    except RuntimeError:
+        return {"n_cusps": int(count_cusps(d3, d4, r2, r3)), "n_ik_max": -1,
+                "generic": bool(is_generic(m)), "homotopy": "", "status": "sweep-failed"}
+    return {"n_cusps": c.n_cusps, "n_ik_max": c.n_ik_max, "generic": c.generic,
+            "homotopy": c.homotopy or "", "status": "degenerate" if c.degenerate else ""}
+
+
+def _row(args) -> dict:
+    return type_row(*args)
+
+
+def _labels(pts: list[tuple]) -> np.ndarray:
+    """CAD labels of the points ``(d3, d4, r2)``; ``(0, 0, 0)`` where the
+    exact isolation refuses the point (a polynomial vanishing on a face)."""
+    arr = np.array(pts, dtype=float).reshape(-1, 3)
+    try:
+        return atlas.cell_labels(d3=arr[:, 0], d4=arr[:, 1], r2=arr[:, 2])
+    except ValueError:
+        out = np.zeros((len(arr), 3), dtype=int)
+        for n, (a, b, c) in enumerate(arr):
+            try:
+                out[n] = atlas.cell_labels(d3=np.array([a]), d4=np.array([b]), r2=np.array([c]))[0]
+            except ValueError:
+                pass
+        return out
+
+
+def type_rows(name: str, r3: float, n: int, workers: int = 1) -> list[dict]:
+    """Rows of :data:`TYPE_COLUMNS` on the ``n x n`` midpoint grid of slice ``name`` at offset ``r3``."""
+    if name not in atlas.SLICES:
+        raise ValueError(f"name must be a slice of cuspidal.atlas.SLICES {sorted(atlas.SLICES)}; got {name!r}")
+    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+        raise ValueError(f"workers must be an integer >= 1; got {workers!r}")
+    g = atlas.SLICES[name].grid(n)
+    pts = [tuple(float(np.round(g[k].ravel()[i], GRID_DECIMALS)) for k in ("d3", "d4", "r2"))
+           for i in range(n * n)]
+    args = [(*p, float(r3)) for p in pts]
+    labels = _labels(pts)
+    if workers > 1:
+        with mp.get_context("fork").Pool(workers) as pool:
+            res = pool.map(_row, args, chunksize=16)
+    else:
+        res = [_row(a) for a in args]
+    return [{"slice": name, "r3": float(r3), "d3": p[0], "r2": p[2], "d4": p[1],
+             "i": int(lab[0]), "j": int(lab[1]), "k": int(lab[2]), **r}
+            for p, lab, r in zip(pts, labels, res)]
+
+
+def write_types(r3_values: ArrayLike = (0.05, 0.3, 1.0), n: int = 30, workers: int = 1,
+                names: list[str] | None = None):
+    """Classify the ``n x n`` grids of the slices for each ``r3``; write :data:`TYPES_FILE`."""
+    names = list(atlas.SLICES) if names is None else names
+    rows = []
+    for r3 in np.atleast_1d(real_array("r3_values", r3_values)):
+        for name in names:
+            rows += type_rows(name, float(r3), n, workers)
+    return tables.write_csv(paths.data_file(TYPES_FILE), rows, TYPE_COLUMNS, tables.DIGITS10)
+
+
+def read_types() -> dict:
+    """``data/offset_atlas_types.csv`` as ``{(slice, r3): {column: (n, n) array}}``.
+
+    Rows are in the order of :meth:`cuspidal.atlas.Slice.grid` (``x``
+    fastest); each block also holds ``'slice'`` (the :class:`~cuspidal.atlas.Slice`)
+    and ``'n'``.
+    """
+    rows = tables.read_csv(paths.data_file(TYPES_FILE))
+    blocks: dict = {}
+    for r in rows:
+        blocks.setdefault((r["slice"], float(r["r3"])), []).append(r)
+    out = {}
+    for key, rs in blocks.items():
+        n = int(round(len(rs) ** 0.5))
+        if n * n != len(rs):
+            raise ValueError(f"{TYPES_FILE}: block {key} has {len(rs)} rows, not a square grid")
+        d: dict = {"slice": atlas.SLICES[key[0]], "n": n}
+        for c in TYPE_COLUMNS[2:]:
+            vals = [r[c] for r in rs]
+            if c in ("d3", "r2", "d4"):
+                arr = np.array(vals, dtype=float)
+            elif c == "generic":
+                arr = np.array([v == tables.DIGITS10.true for v in vals])
+            elif c in ("homotopy", "status"):
+                arr = np.array(vals, dtype=object)
+            else:  # i, j, k, n_cusps, n_ik_max
+                arr = np.array(vals, dtype=int)
+            d[c] = arr.reshape(n, n)
+        out[key] = d
+    return out
+
+
+def main(argv: list[str] | None = None) -> None:
+    """``python -m cuspidal.offset_atlas [--n N] [--workers W]``: write :data:`TYPES_FILE`."""
+    ap = argparse.ArgumentParser(prog="python -m cuspidal.offset_atlas",
+                                 description="classify the atlas slices with an offset r3")
+    ap.add_argument("--n", type=int, default=30, help="grid size per slice (default 30)")
+    ap.add_argument("--workers", type=int, default=1, help="processes (default 1)")
+    args = ap.parse_args(argv)
+    print(write_types(n=args.n, workers=args.workers))
+
+
+if __name__ == "__main__":  # pragma: no cover
+    main()
