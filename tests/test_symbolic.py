@@ -288,3 +288,13 @@ def test_symmetries_r3_numerically():
         p2 = m.fk([th[0], 2 * phi - th[1], th[2]])
         assert_allclose([np.hypot(*p2[:2]), p2[2]], [np.hypot(*p[:2]), -p[2]], atol=1e-12)
         assert_allclose(m.det_jacobian(2 * phi - th[1], th[2]), m.det_jacobian(th[1], th[2]), atol=1e-12)
+
+
+def test_A_zero_is_a_simple_factor_of_the_sextic_discriminant():
+    """Where two real roots of S meet besides disc_S: d4^2 = d3^2 + r2^2 (the
+    chapter on r3 uses it: with an offset those roots can become cusps)."""
+    disc = sp.Poly(sp.discriminant(symbolic.cusp_sextic().as_expr(), S.t), S.d4)
+    a0 = sp.Poly(S.d3**2 - S.d4**2 + S.r2**2, S.d4)
+    q, r = sp.div(disc, a0)
+    assert r.is_zero
+    assert not sp.div(q, a0)[1].is_zero
