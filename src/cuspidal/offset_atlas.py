@@ -54,6 +54,8 @@ __all__ = [
     "cell_breaks",
     "TYPE_COLUMNS",
     "TYPES_FILE",
+    "TYPE_OFFSETS",
+    "TYPE_GRID",
     "type_row",
     "type_rows",
     "write_types",
@@ -309,9 +311,17 @@ def type_rows(name: str, r3: float, n: int, workers: int = 1) -> list[dict]:
             for p, lab, r in zip(pts, labels, res)]
 
 
-def write_types(r3_values: ArrayLike = (0.05, 0.3, 1.0), n: int = 30, workers: int = 1,
+#: The offsets and the grid size of the committed ``data/offset_atlas_types.csv``.
+TYPE_OFFSETS = (0.0, 0.05, 0.3, 1.0)
+TYPE_GRID = 24
+
+
+def write_types(r3_values: ArrayLike = TYPE_OFFSETS, n: int = TYPE_GRID, workers: int = 1,
                 names: list[str] | None = None):
-    """Classify the ``n x n`` grids of the slices for each ``r3``; write :data:`TYPES_FILE`."""
+    """Classify the ``n x n`` grids of the slices for each ``r3``; write :data:`TYPES_FILE`.
+
+    About 20 minutes with the defaults (18,432 calls of :func:`cuspidal.classify`).
+    """
     names = list(atlas.SLICES) if names is None else names
     rows = []
     for r3 in np.atleast_1d(real_array("r3_values", r3_values)):
@@ -356,7 +366,7 @@ def main(argv: list[str] | None = None) -> None:
     """``python -m cuspidal.offset_atlas [--n N] [--workers W]``: write :data:`TYPES_FILE`."""
     ap = argparse.ArgumentParser(prog="python -m cuspidal.offset_atlas",
                                  description="classify the atlas slices with an offset r3")
-    ap.add_argument("--n", type=int, default=30, help="grid size per slice (default 30)")
+    ap.add_argument("--n", type=int, default=TYPE_GRID, help=f"grid size per slice (default {TYPE_GRID})")
     ap.add_argument("--workers", type=int, default=1, help="processes (default 1)")
     args = ap.parse_args(argv)
     print(write_types(n=args.n, workers=args.workers))

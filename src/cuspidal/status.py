@@ -104,7 +104,7 @@ ARTEFACTS: tuple[Artefact, ...] = (
              description="share with four solutions, conditioning, over the (r2, d4) plane"),
     # the paper's future work (issue 14)
     Artefact("Future work: r3 != 0 (Section 5)", "10_relaxing_r3", "Relaxing r3",
-             figure_prefixes=("fig-r3-cusps-r2", "fig-r3-cusps-d3"),
+             figure_prefixes=("fig-r3-cusps-r2", "fig-r3-cusps-d3", "fig-r3-types"),
              description="the family with the offset r3: derivations, symmetries, cusp maps, cells"),
 )
 
