@@ -221,3 +221,45 @@ def mp_count_cusps(d3, d4, r2, dps: int = 80) -> int:
             if abs(c2) < 1 and A * A * (1 - c2 * c2) > 0:
                 n += 1
         return 2 * n
+
+
+# ---------------------------------------------------------------------------
+# the offset r3 != 0
+# ---------------------------------------------------------------------------
+def offset_cusp_reversals(m, n: int = 400_001) -> int:
+    """Number of cusps of the critical curves of ``m`` (``r3 != 0``), as reversals.
+
+    Scans ``theta3``; where ``det J = d4 (A s3 + (A c2 + r3 s2) D)`` can vanish
+    (``|A s3| <= W |D|``, ``W = sqrt(A^2 + r3^2)``) the singular point with
+    ``A c2 + r3 s2 = -A s3 / D`` and ``-A s2 + r3 c2 >= 0`` is taken (solved as a
+    2x2 rotation, independently of :mod:`cuspidal.offset`), mapped by the
+    forward kinematics with ``theta1 = 0``, and the reversals of the image's
+    direction along each run are counted (away from ``rho = 0``); twice that
+    (the mirror half ``z < 0``).
+    """
+    t3 = np.linspace(-np.pi, np.pi, n)
+    c3, s3 = np.cos(t3), np.sin(t3)
+    A, B = m.d3 + m.d4 * c3, m.r2 + m.d4 * s3
+    D = m.d3 * s3 - m.r2 * c3
+    W2 = A * A + m.r3 * m.r3
+    with np.errstate(divide="ignore", invalid="ignore"):
+        u = -A * s3 / D  # = A c2 + r3 s2 on the singular set
+    ok = np.isfinite(u) & (u * u <= W2)
+    v = np.sqrt(np.clip(W2 - u * u, 0.0, None))  # = -A s2 + r3 c2 >= 0 (upper half)
+    # (c2, s2) from A c2 + r3 s2 = u, r3 c2 - A s2 = v
+    c2 = (A * u + m.r3 * v) / W2
+    s2 = (m.r3 * u - A * v) / W2
+    x = 1.0 + A * c2 + m.r3 * s2
+    rho, z = np.hypot(x, B), -A * s2 + m.r3 * c2
+    total = 0
+    idx = np.flatnonzero(ok)
+    runs = np.split(idx, np.flatnonzero(np.diff(idx) > 1) + 1)
+    if len(runs) > 1 and runs[0][0] == 0 and runs[-1][-1] == n - 1:  # the run through theta3 = pi
+        runs = [np.concatenate([runs[-1], runs[0][1:]])] + runs[1:-1]
+    for r in runs:
+        if len(r) < 3:
+            continue
+        vel = np.stack([np.diff(rho[r]), np.diff(z[r])], 1)
+        rev = np.flatnonzero(np.sum(vel[1:] * vel[:-1], 1) < 0) + 1
+        total += int(np.sum(rho[r][rev] > 1e-3 * rho[ok].max()))
+    return 2 * total
