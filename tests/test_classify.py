@@ -173,3 +173,115 @@ def test_formerly_unresolved_draw_is_classified_by_exact_counts():
     c = classify(p)
     assert c.n_cusps == mp_count_cusps(*p)
     assert c.n_ik_max == 4 and c.surfaces_on == ()
+
+
+# --- the offset r3 != 0 -------------------------------------------------------------
+from dataclasses import replace  # noqa: E402
+
+from cuspidal.offset_degeneracy import FOLD_MERGE, LINE_FAMILY  # noqa: E402
+
+from ._brute import offset_cusp_reversals  # noqa: E402
+
+R3_EXAMPLES = [(2.0, 1.5, 1.0), (0.75, 0.85, 0.52), (1.36, 0.75, 0.35), (1.11, 1.4, 0.13), (0.5, 2.0, 0.3)]
+
+
+@pytest.mark.parametrize("r3", [0.05, 0.3, 1.0])
+@pytest.mark.parametrize("p", R3_EXAMPLES)
+def test_offset_classify_is_symmetric_in_r3(p, r3):
+    """classify(r3) == classify(-r3) but for r3 itself (W depends on r3^2: the
+    same section, the same singular set up to the chart change)."""
+    a, b = classify((*p, r3)), classify((*p, -r3))
+    assert a.r3 == r3 and b.r3 == -r3
+    assert replace(a, r3=0.0) == replace(b, r3=0.0)
+
+
+@pytest.mark.parametrize("r3", [0.05, 0.3, 1.0])
+@pytest.mark.parametrize("p", R3_EXAMPLES[:4])
+def test_offset_classify_against_independent_routes(p, r3):
+    """Cusps by a direct search of the critical curves turning back (no sextic),
+    the largest count by the FK mesh at the region samples."""
+    m = Manipulator(*p, r3=r3)
+    c = classify(m)
+    assert c.n_cusps == offset_cusp_reversals(m)
+    regions = workspace_regions(m)
+    samples = np.array([r.sample for r in regions.regions])
+    assert max(preimage_count(m, samples, n=1000).tolist()) == c.n_ik_max
+    assert c.region_counts == tuple(regions.counts()) and c.n_regions == regions.n_regions
+    assert c.cuspidal is (c.n_cusps > 0) and c.degenerate is None and c.sides is None
+
+
+def test_offset_zero_is_the_papers_classification():
+    """r3 = 0 (given or not, as a quadruple or -0.0) takes the old path: identical output."""
+    for p in [(2.0, 1.5, 1.0), (0.21, 0.21, 0.2), (0.21, 0.25, 0.19)]:
+        ref = classify(p)
+        for q in ((*p, 0.0), (*p, -0.0), Manipulator(*p, r3=0.0)):
+            c = classify(q)
+            assert c == ref and c.to_json() == ref.to_json() and str(c) == str(ref)
+        assert "r3" not in ref.as_dict() and "r3" not in str(ref)
+
+
+def test_offset_outputs_name_r3():
+    c = classify((2.0, 1.5, 1.0, 0.3))
+    d = c.as_dict()
+    assert list(d)[:4] == ["d3", "d4", "r2", "r3"] and d["r3"] == 0.3
+    assert json.loads(c.to_json()) == d
+    assert str(c).splitlines()[0] == "manipulator   d3 = 2, d4 = 1.5, r2 = 1, r3 = 0.3 (d2 = 1)"
+    assert "r3 = 0.3:" in c.summary()
+
+
+def test_offset_classify_validates():
+    with pytest.raises(ValueError, match="r3 must be a finite real"):
+        classify((2.0, 1.5, 1.0, float("nan")))
+    with pytest.raises(ValueError, match="r3 must be 0 or of absolute value in the supported range"):
+        classify((2.0, 1.5, 1.0, 1e-9))
+    with pytest.raises(ValueError, match="r3 must be 0 or of absolute value in the supported range"):
+        classify(Manipulator(2.0, 1.5, 1.0, r3=-1e6))
+    with pytest.raises(TypeError, match="m must be"):
+        classify((2.0, 1.5, 1.0, 0.3, 0.1))
+    with pytest.raises((TypeError, ValueError), match="r3"):
+        classify((2.0, 1.5, 1.0, "0.3"))
+
+
+def _fold_merge_point(r3=0.3):
+    """A point where two folds of the singular set merge, by bisection on the number
+    of folds along a segment of parameter space (offset.folds, exact roots)."""
+    from cuspidal.offset import folds
+
+    a, b = np.array([2.0, 1.5, 1.0]), np.array([0.5, 2.0, 0.3])
+
+    def nf(s):
+        return len(folds(Manipulator(*((1 - s) * a + s * b), r3=r3)).theta3)
+
+    lo, hi = 0.0, 1.0
+    n_lo = nf(lo)
+    assert nf(hi) != n_lo
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if nf(mid) == n_lo else (lo, mid)
+    return a, b, lo, hi
+
+
+def test_offset_degenerate_where_two_folds_merge():
+    """On the surface where the singular curves touch (two folds merge) the
+    manipulator is degenerate; 1e-3 away on either side it is not, and the
+    sides differ (aspects or homotopy or regions)."""
+    a, b, lo, hi = _fold_merge_point()
+    for s in (lo, hi):
+        c = classify(tuple((1 - s) * a + s * b) + (0.3,))
+        assert c.degenerate == FOLD_MERGE and c.surfaces_on[0] == FOLD_MERGE
+        assert c.sides is None and "not known in closed form" in c.sides_note
+    left = classify(tuple((1 - (lo - 1e-3)) * a + (lo - 1e-3) * b) + (0.3,))
+    right = classify(tuple((1 - (hi + 1e-3)) * a + (hi + 1e-3) * b) + (0.3,))
+    assert left.degenerate is None and right.degenerate is None
+    assert (left.homotopy, left.region_counts) != (right.homotopy, right.region_counts)
+
+
+def test_offset_singular_line_family_is_degenerate_or_unresolved():
+    """d4^2 = d3^2 + r2^2 (here 0.5^2 = 0.3^2 + 0.4^2 to rounding): a whole line
+    theta3 = const is singular; never a silent count."""
+    try:
+        c = classify((0.3, 0.5, 0.4, 0.3))
+    except UnresolvedError as exc:
+        assert "r3 != 0" in str(exc)
+    else:
+        assert c.degenerate == LINE_FAMILY

@@ -17,7 +17,8 @@ measured where it is computed (:func:`offset_events`):
 * a node near ``z = 0`` (a node and its mirror merge);
 * two nodes (or three curves) near one point: a tangency or a triple point
   of the critical curves;
-* two cusps near one point (a swallowtail is born or dies);
+* two cusps with nearly the same ``theta3`` (a swallowtail is born or dies;
+  measured along the arc, as the cusps' images may be close without that);
 * a cusp near another piece of the critical curves (a cusp crosses a curve).
 
 The point events (the first, second, third and last) are compared with
@@ -100,9 +101,16 @@ def offset_events(m: Manipulator) -> tuple[str, ...]:
     if _close_pairs(nodes, OFFSET_MERGE_TOL * height):
         out.append(NODES_MERGE)
     cp = cusp_points(m)
-    cusps = cp.points[cp.points[:, 1] >= 0.0] if len(cp) else np.empty((0, 2))
-    if _close_pairs(cusps, OFFSET_MERGE_TOL * height):
-        out.append(CUSPS_MERGE)
+    upper = cp.points[:, 1] >= 0.0 if len(cp) else np.zeros(0, dtype=bool)
+    cusps = cp.points[upper] if len(cp) else np.empty((0, 2))
+    if len(cusps) > 1:
+        # two cusps merge where their theta3 along the arc meet (their images may be
+        # close without that: a small swallowtail)
+        t3 = cp.theta[upper][:, 2]
+        gap = np.abs(np.angle(np.exp(1j * (t3[:, None] - t3[None, :]))))
+        gap[np.diag_indices(len(t3))] = np.inf
+        if np.min(gap) < OFFSET_MERGE_TOL:
+            out.append(CUSPS_MERGE)
     for rho_c, z_c in cusps:
         # the other pieces spanning the cusp's level (not the two ending at the cusp)
         eps = OFFSET_CUSP_LEVEL_TOL * height
