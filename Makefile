@@ -35,7 +35,7 @@ help:
 	@echo "make browser    headless-chromium check of the built book (after make book)"
 	@echo "make pdf        the whole book as one PDF -> $(PDF) (installs TeX Live with apt if missing)"
 	@echo "make data       recompute data/ (CAD cells, Table 4, the cell sweep, the atlas, the split cells; ~10 min)"
-	@echo "make bench      time the library's hot paths (classify, count_cusps)"
+	@echo "make bench      time the library's hot paths (classify, count_cusps, classify with r3)"
 	@echo "make atlas      dense atlas of the parameter box on dask (ATLAS_N=100: 10^6 points, 1.5-3.5 h on 2 cores)"
 	@echo "make explorer   recompute the explorer page's static data in book/explorer (~5 min)"
 	@echo "make lock       recompile requirements.txt from pyproject.toml"
@@ -153,6 +153,7 @@ data: $(STAMP)
 
 bench: $(STAMP)
 	$(PY) benchmarks/bench_library.py
+	$(PY) benchmarks/bench_offset.py
 
 # --- notebooks executed in place -------------------------------------------
 # Stream outputs are merged after execution: how a kernel splits its stdout

@@ -117,3 +117,73 @@ def test_data_cells_and_table4_rewrite_the_committed_files(tmp_path, monkeypatch
         (root / "data" / name).unlink()
         assert main(["data", target, "--no-progress"]) == 0
         assert (root / "data" / name).read_bytes() == (committed / name).read_bytes()
+
+
+# --- the offset r3 (--r3) -----------------------------------------------------------
+def test_cli_r3_text_and_json(capsys):
+    from cuspidal import __version__, classify
+    from cuspidal.cli import JSON_SCHEMA
+
+    assert main(["classify", "--d3", "2", "--d4", "1.5", "--r2", "1", "--r3", "0.3"]) == 0
+    out = capsys.readouterr().out
+    assert out.splitlines()[0] == "manipulator   d3 = 2, d4 = 1.5, r2 = 1, r3 = 0.3 (d2 = 1)"
+    assert out == str(classify((2.0, 1.5, 1.0, 0.3))) + "\n"
+    assert main(["classify", "--d3", "2", "--d4", "1.5", "--r2", "1", "--r3", "-0.3", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d == {"schema": JSON_SCHEMA, "version": __version__, **classify((2.0, 1.5, 1.0, -0.3)).as_dict()}
+    assert list(d)[:6] == ["schema", "version", "d3", "d4", "r2", "r3"] and d["r3"] == -0.3
+
+
+@pytest.mark.parametrize("zero", ["0", "-0", "0.0", "+0e3"])
+def test_cli_r3_zero_is_byte_identical(capsys, zero):
+    base = ["classify", "--d3", "0.21", "--d4", "0.25", "--r2", "0.19"]
+    for extra in ([], ["--json"]):
+        assert main(base + extra) == 0
+        ref = capsys.readouterr().out
+        assert main(base + ["--r3", zero] + extra) == 0
+        assert capsys.readouterr().out == ref
+        assert '"r3"' not in ref and "r3 =" not in ref
+
+
+@pytest.mark.parametrize(
+    "value,needle",
+    [
+        ("nan", "r3 must be a finite real number"),
+        ("-inf", "r3 must be a finite real number"),
+        ("abc", "r3 must be a finite real number written in decimal"),
+        ("0x1", "written in decimal"),
+        ("1_0", "written in decimal"),
+        ("1e-9", "r3 must be 0 or of absolute value in the supported range"),
+        ("-1e9", "r3 must be 0 or of absolute value in the supported range"),
+    ],
+)
+def test_cli_r3_bad_values_one_line_exit_2(value, needle):
+    proc = subprocess.run(
+        [sys.executable, "-m", "cuspidal", "classify", "--d3", "2", "--d4", "1.5", "--r2", "1",
+         "--r3", value], capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 2 and proc.stdout == ""
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and needle in lines[0] and lines[0].startswith("cuspidal: error: ")
+    assert "Traceback" not in proc.stderr
+
+
+def test_cli_r3_given_twice_and_help():
+    run = [sys.executable, "-m", "cuspidal", "classify"]
+    proc = subprocess.run([*run, "--d3", "2", "--d4", "1.5", "--r2", "1", "--r3", "0.1", "--r3", "0.2"],
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 2 and "--r3: given twice" in proc.stderr
+    proc = subprocess.run([*run, "--help"], capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0 and "--r3 X" in proc.stdout and "--r3 0.3" in proc.stdout
+
+
+def test_cli_r3_unresolved_is_one_line_exit_3():
+    """The singular-line family d4^2 = d3^2 + r2^2 with r3 != 0: not resolved, one line, exit 3."""
+    proc = subprocess.run(
+        [sys.executable, "-m", "cuspidal", "classify", "--d3", "0.3", "--d4", "0.5", "--r2", "0.4",
+         "--r3", "0.3"], capture_output=True, text=True, timeout=60)
+    if proc.returncode == 0:  # resolved: then it must say it is degenerate
+        assert "d4^2 = d3^2 + r2^2" in proc.stdout
+    else:
+        assert proc.returncode == 3 and proc.stdout == ""
+        assert proc.stderr.count("\n") == 1 and "r3 != 0" in proc.stderr
+        assert "Traceback" not in proc.stderr

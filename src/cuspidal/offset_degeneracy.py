@@ -95,7 +95,7 @@ def offset_events(m: Manipulator) -> tuple[str, ...]:
         out.append(FOLD_MERGE)
     pieces = monotone_pieces(m)
     height = max(1.0, max((p.zhi for p in pieces), default=1.0))
-    nodes = crossing_points(m, [(p.branch, p.a, p.b, p.za, p.zb) for p in pieces])
+    nodes = crossing_points(m)
     if len(nodes) and float(np.min(nodes[:, 1])) < DEGENERACY_TOL * height:
         out.append(NODE_ON_AXIS)
     if _close_pairs(nodes, OFFSET_MERGE_TOL * height):
@@ -111,14 +111,13 @@ def offset_events(m: Manipulator) -> tuple[str, ...]:
         gap[np.diag_indices(len(t3))] = np.inf
         if np.min(gap) < OFFSET_MERGE_TOL:
             out.append(CUSPS_MERGE)
-    for rho_c, z_c in cusps:
-        # the other pieces spanning the cusp's level (not the two ending at the cusp)
-        eps = OFFSET_CUSP_LEVEL_TOL * height
-        others = [p for p in pieces if p.zlo + eps < z_c < p.zhi - eps]
-        if not others:
-            continue
-        r = level_crossings(m, others, np.full(len(others), z_c))
-        if np.any(np.abs(r - rho_c) < DEGENERACY_TOL * height):
+    # the other pieces spanning each cusp's level (not the two ending at the cusp), in one call
+    eps = OFFSET_CUSP_LEVEL_TOL * height
+    which = [(c, p) for c, (_, z_c) in enumerate(cusps) for p in pieces
+             if p.zlo + eps < z_c < p.zhi - eps]
+    if which:
+        r = level_crossings(m, [p for _, p in which], np.array([cusps[c, 1] for c, _ in which]))
+        gap = np.abs(r - np.array([cusps[c, 0] for c, _ in which]))
+        if np.any(gap < DEGENERACY_TOL * height):
             out.append(CUSP_ON_CURVE)
-            break
     return tuple(out)

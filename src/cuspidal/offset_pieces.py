@@ -32,6 +32,8 @@ wraps them into its ``Piece``.
 """
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 from numpy.typing import ArrayLike
 
@@ -41,12 +43,12 @@ from .tolerances import (
     CROSS_BISECTIONS,
     LEVEL_TOL,
     OFFSET_CROSSING_GRID,
+    OFFSET_CROSSING_ITERATIONS,
     OFFSET_FOLD_VALUE_TOL,
     OFFSET_MONOTONE_CHECKS,
     OFFSET_POLISH_ITERATIONS,
     OFFSET_UNIT_CIRCLE_TOL,
     PIECE_MIN_LENGTH,
-    OFFSET_CROSSING_ITERATIONS,
 )
 
 __all__ = [
@@ -99,9 +101,11 @@ def section_point(m: Manipulator, th3: ArrayLike):
     Meaningful on the arcs (``F >= 0``); ``z`` is clamped to 0 outside.
     """
     _, s3, A, B, D = _parts(m, th3)
+    A2, D2 = A * A, D * D
+    F = (A2 + m.r3 * m.r3) * D2 - A2 * s3 * s3
     with np.errstate(divide="ignore", invalid="ignore"):
         rho = np.hypot(1.0 - A * s3 / D, B)
-        z = np.sqrt(np.maximum(fold_function(m, th3), 0.0)) / np.abs(D)
+        z = np.sqrt(np.maximum(F, 0.0)) / np.abs(D)
     return rho, z
 
 
@@ -213,6 +217,12 @@ def monotone_pieces(m: Manipulator) -> list[tuple[int, float, float, float, floa
         If ``|z|`` is not monotone on a piece (a turning point of the height
         was missed: the manipulator is very near a degenerate one).
     """
+    _require_offset(m)
+    return list(_cached_pieces(m))
+
+
+@lru_cache(maxsize=1024)
+def _cached_pieces(m: Manipulator) -> tuple:
     out = []
     for k, bp in enumerate(breakpoints(m)):
         _, zb = section_point(m, bp)
@@ -229,7 +239,7 @@ def monotone_pieces(m: Manipulator) -> list[tuple[int, float, float, float, floa
                 raise RuntimeError(f"|z| is not monotone on a critical-curve piece of {m} "
                                    f"(theta3 in [{a:.6g}, {b:.6g}]): a turning point was missed")
             out.append((k, a, b, float(zb[i]), float(zb[i + 1])))
-    return out
+    return tuple(out)
 
 
 def _rho_at(m: Manipulator, a, b, inc, level) -> np.ndarray:
@@ -259,6 +269,26 @@ def crossing_levels(m: Manipulator, pieces=None) -> list[float]:
 def crossing_points(m: Manipulator, pieces=None) -> np.ndarray:
     """Points ``(rho, z)``, ``z >= 0``, where two pieces of :func:`monotone_pieces` cross.
 
+    Without ``pieces`` (those of :func:`monotone_pieces`) the result is cached
+    per manipulator (read-only array): the sweep and the degeneracy check
+    both need it.
+    """
+    if pieces is None:
+        _require_offset(m)
+        return _cached_crossings(m)
+    return _crossings(m, pieces)
+
+
+@lru_cache(maxsize=1024)
+def _cached_crossings(m: Manipulator) -> np.ndarray:
+    out = _crossings(m, None)
+    out.setflags(write=False)
+    return out
+
+
+def _crossings(m: Manipulator, pieces) -> np.ndarray:
+    """:func:`crossing_points` computed.
+
     Every piece's ``rho`` is found on a grid of
     :data:`~cuspidal.tolerances.OFFSET_CROSSING_GRID` levels over the section's
     height and at the ends of each pair's common range; a change of the sign
@@ -281,9 +311,9 @@ def crossing_points(m: Manipulator, pieces=None) -> np.ndarray:
     V = np.unique(np.concatenate([grid, zlo, zhi]))
     n = len(ps)
     inside = (V[None, :] >= zlo[:, None]) & (V[None, :] <= zhi[:, None])
-    I, K = np.nonzero(inside)
+    ip, K = np.nonzero(inside)
     rho = np.full(inside.shape, np.nan)
-    rho[I, K] = _rho_at(m, P[I, 0], P[I, 1], inc[I], V[K])
+    rho[ip, K] = _rho_at(m, P[ip, 0], P[ip, 1], inc[ip], V[K])
     scale = max(1.0, float(np.nanmax(np.abs(rho))))
     brackets = []
     for i in range(n):

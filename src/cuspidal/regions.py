@@ -364,7 +364,7 @@ def workspace_regions(m: Manipulator) -> Regions:
     nodes = node_points(m)
     lv += [abs(float(z)) for z in nodes.z]
     if m.r3 != 0.0:  # the crossings of the pieces, found directly (offset_pieces)
-        lv += crossing_levels(m, [(p.branch, p.a, p.b, p.za, p.zb) for p in pieces])
+        lv += crossing_levels(m)
     levels, slab_pieces, mids, band_rho, order = _sweep(m, pieces, lv)
     nsl = len(levels)
     owners, S, counts = _sample_bands(m, levels, mids, band_rho)

@@ -151,9 +151,9 @@ OFFSET_MONOTONE_CHECKS = 16
 OFFSET_FOLD_VALUE_TOL = 1e-12
 #: Levels of the grid on which the crossings of the offset curve pieces are
 #: looked for (:func:`cuspidal.offset_pieces.crossing_levels`): two crossings
-#: of one pair closer than 1/400 of the section's height (a near-tangency of
+#: of one pair closer than 1/200 of the section's height (a near-tangency of
 #: two critical curves) are not separated there.
-OFFSET_CROSSING_GRID = 401
+OFFSET_CROSSING_GRID = 201
 #: At most this many steps of regula falsi (Illinois) locate such a crossing
 #: from its grid bracket (superlinear: about ten reach 1e-15 of the height).
 OFFSET_CROSSING_ITERATIONS = 30
