@@ -13,6 +13,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .kinematics import Manipulator, check_manipulator, det_jacobian
+from .offset_certify import offset_det_gradient, offset_hessian_bound, offset_lipschitz_bound
 from .validation import real_array
 
 __all__ = [
@@ -41,8 +42,12 @@ def det_jacobian_gradient(m: Manipulator, theta2: ArrayLike, theta3: ArrayLike) 
     m : Manipulator
     theta2, theta3 : array_like
         Broadcastable joint angles (radians).
+
+    With ``r3 != 0``: :func:`cuspidal.offset_certify.offset_det_gradient`.
     """
     check_manipulator(m)
+    if m.r3 != 0.0:
+        return offset_det_gradient(m, theta2, theta3)
     t2, t3 = np.broadcast_arrays(real_array("theta2", theta2), real_array("theta3", theta3))
     c2, s2, c3, s3 = np.cos(t2), np.sin(t2), np.cos(t3), np.sin(t3)
     F1 = m.d3 + m.d4 * c3
@@ -59,9 +64,12 @@ def det_lipschitz_bound(m: Manipulator) -> float:
     ``|F1| <= d3 + d4``, ``|F2| <= 1 + q`` and ``q = sqrt(d3^2 + r2^2)``:
     ``|d/dtheta2| <= d4 (d3 + d4) q`` and
     ``|d/dtheta3| <= d4 (d4 + d3 + d4) (1 + q)``.  So ``det J`` is
-    ``L``-Lipschitz in ``(theta2, theta3)`` for the Euclidean norm.
+    ``L``-Lipschitz in ``(theta2, theta3)`` for the Euclidean norm.  With
+    ``r3 != 0``: :func:`cuspidal.offset_certify.offset_lipschitz_bound`.
     """
     check_manipulator(m)
+    if m.r3 != 0.0:
+        return offset_lipschitz_bound(m)
     q = float(np.hypot(m.d3, m.r2))
     g2 = m.d4 * (m.d3 + m.d4) * q
     g3 = m.d4 * (m.d4 + m.d3 + m.d4) * (1.0 + q)
@@ -75,9 +83,12 @@ def det_hessian_bound(m: Manipulator) -> float:
     ``d4``, ``d4``, and every partial derivative of ``F2`` of order <= 2
     bounded by ``1 + q`` (``q = sqrt(d3^2 + r2^2)``; those in ``theta2`` only
     by ``q``).  The Frobenius norm of the bounds of the three second
-    derivatives bounds the operator norm.
+    derivatives bounds the operator norm.  With ``r3 != 0``:
+    :func:`cuspidal.offset_certify.offset_hessian_bound`.
     """
     check_manipulator(m)
+    if m.r3 != 0.0:
+        return offset_hessian_bound(m)
     q = float(np.hypot(m.d3, m.r2))
     a, d4 = m.d3 + m.d4, m.d4
     f22 = d4 * a * q
