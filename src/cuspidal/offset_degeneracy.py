@@ -14,7 +14,8 @@ measured where it is computed (:func:`offset_events`):
 * two folds about to merge (a critical value of ``F`` near 0, relative,
   :func:`cuspidal.offset_pieces.fold_gap`): the singular curves touch, the
   aspects and the critical curves change;
-* a node near ``z = 0`` (a node and its mirror merge);
+* a node near ``z = 0`` (a node and its mirror merge: two critical curves
+  cross the axis at one point, the images of two folds coincide);
 * two nodes (or three curves) near one point: a tangency or a triple point
   of the critical curves;
 * two cusps with nearly the same ``theta3`` (a swallowtail is born or dies;
@@ -37,7 +38,7 @@ import numpy as np
 from .curve_pieces import level_crossings, monotone_pieces
 from .cusps import cusp_points
 from .kinematics import Manipulator
-from .offset_pieces import crossing_points, fold_gap
+from .offset_pieces import arcs, crossing_points, fold_gap, section_point
 from .tolerances import DEGENERACY_TOL, OFFSET_CUSP_LEVEL_TOL, OFFSET_MERGE_TOL
 
 __all__ = ["offset_events", "LINE_FAMILY", "FOLD_MERGE", "NODE_ON_AXIS", "NODES_MERGE",
@@ -96,7 +97,12 @@ def offset_events(m: Manipulator) -> tuple[str, ...]:
     pieces = monotone_pieces(m)
     height = max(1.0, max((p.zhi for p in pieces), default=1.0))
     nodes = crossing_points(m)
-    if len(nodes) and float(np.min(nodes[:, 1])) < DEGENERACY_TOL * height:
+    # a node on z = 0: two curves cross the axis at one point, i.e. the images of
+    # two folds coincide (a node just above the axis is also looked at)
+    ends = np.array([e for lo_hi in arcs(m) for e in lo_hi])
+    axis_rho = section_point(m, ends)[0][:, None]
+    near_axis = _close_pairs(axis_rho, DEGENERACY_TOL * height)
+    if near_axis or (len(nodes) and float(np.min(nodes[:, 1])) < DEGENERACY_TOL * height):
         out.append(NODE_ON_AXIS)
     if _close_pairs(nodes, OFFSET_MERGE_TOL * height):
         out.append(NODES_MERGE)

@@ -327,6 +327,12 @@ def workspace_regions(m: Manipulator) -> Regions:
     line.  Tiny regions (near cusps, near the images of singular lines) are
     found because their bounding pieces are, whatever their size.
 
+    With an offset ``r3 != 0`` the same sweep runs on the pieces of
+    :mod:`cuspidal.offset_pieces` (the critical curves over ``theta3``,
+    between the folds on ``z = 0``; the section keeps its symmetry
+    ``z -> -z``), with the crossings of the pieces found directly
+    (:func:`cuspidal.offset_pieces.crossing_levels`) added to the node levels.
+
     Parameters
     ----------
     m : Manipulator
