@@ -285,3 +285,33 @@ def test_offset_singular_line_family_is_degenerate_or_unresolved():
         assert "r3 != 0" in str(exc)
     else:
         assert c.degenerate == LINE_FAMILY
+
+
+@pytest.mark.parametrize("r3", [0.05, 0.3, 1.0])
+@pytest.mark.parametrize("key", sorted(PRINTED) + ["c"])
+def test_offset_table4_cusps_by_direct_search(key, r3):
+    """The Table 4 manipulators with an offset: cusps by the direct search (no sextic)."""
+    p = (0.21, 0.21, 0.2) if key == "c" else tuple(float(PRINTED[key][k]) for k in ("d3", "d4", "r2"))
+    m = Manipulator(*p, r3=r3)
+    c = classify(m)
+    assert c.n_cusps == offset_cusp_reversals(m)
+    assert c.generic and c.degenerate is None
+
+
+def test_offset_more_than_four_cusps():
+    """The paper's family has 0, 2 or 4 cusps; with r3 = 1 Table 4 (e) has more,
+    found by the direct search as well."""
+    m = Manipulator(0.75, 0.85, 0.52, r3=1.0)
+    assert classify(m).n_cusps == offset_cusp_reversals(m) > 4
+
+
+@pytest.mark.slow
+def test_offset_classify_random_against_independent_routes():
+    rng = np.random.default_rng(23)
+    for _ in range(20):
+        m = Manipulator(*rng.uniform(0.05, 2.5, 3), r3=float(rng.uniform(-1.5, 1.5)))
+        c = classify(m)
+        assert c.n_cusps == offset_cusp_reversals(m), m
+        regions = workspace_regions(m)
+        samples = np.array([r.sample for r in regions.regions])
+        assert preimage_count(m, samples, n=1400).tolist() == [r.n_ik for r in regions.regions], m

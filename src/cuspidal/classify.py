@@ -335,6 +335,12 @@ def classify(m: Manipulator | tuple) -> Classification:
     >>> c = classify(Manipulator(d3=2, d4=1.5, r2=1))
     >>> c.n_cusps, c.kind, c.generic, c.homotopy
     (4, 'quaternary', True, '2(1,0)')
+
+    With an offset ``r3`` (a quadruple, or ``Manipulator(..., r3=...)``):
+
+    >>> c = classify((0.21, 0.25, 0.19, 1.0))      # Table 4 (b) with r3 = 1
+    >>> c.n_cusps, c.homotopy, c.r3
+    (6, '1(0,0)+2(1,0)', 1.0)
     """
     if not isinstance(m, Manipulator):
         if isinstance(m, (str, bytes)) or not isinstance(m, (tuple, list, np.ndarray)) \

@@ -361,6 +361,11 @@ def workspace_regions(m: Manipulator) -> Regions:
     >>> from cuspidal import Manipulator
     >>> workspace_regions(Manipulator(2, 1.5, 1)).counts()
     [0, 2, 4]
+
+    Table 4 (e) with an offset ``r3 = 1``: four regions with four solutions.
+
+    >>> workspace_regions(Manipulator(0.75, 0.85, 0.52, r3=1.0)).counts()
+    [0, 0, 2, 4, 4, 4, 4]
     """
     check_manipulator(m)
     for name in ("d3", "d4", "r2"):
