@@ -11,7 +11,8 @@ separating surface nearly coincide in its own critical curves, each
 measured where it is computed (:func:`offset_events`):
 
 * ``d4^2 = d3^2 + r2^2`` within ``DEGENERACY_TOL`` (normalised distance);
-* two folds about to merge (a critical value of ``F`` near 0, relative,
+* two folds about to merge (the first-order distance in parameter space to
+  the manipulators where a critical value of ``F`` vanishes,
   :func:`cuspidal.offset_pieces.fold_gap`): the singular curves touch, the
   aspects and the critical curves change;
 * a node near ``z = 0`` (a node and its mirror merge: two critical curves

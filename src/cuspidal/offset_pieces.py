@@ -21,7 +21,7 @@ them), which cut the arcs into the pieces the sweep of
 where two pieces cross (the nodes), found directly from the pieces.
 
 :func:`fold_gap` measures how near two folds are to merging (the singular
-curves about to touch): the critical values of ``F`` are found as the roots
+curves about to touch), in parameter space: the critical points of ``F`` are found as the roots
 on the unit circle of the polynomial in ``w = exp(i theta3)`` whose
 coefficients are the exact discrete Fourier coefficients of ``F'``
 (:func:`trig_roots`).
@@ -172,20 +172,35 @@ def arcs(m: Manipulator) -> list[tuple[float, float]]:
 
 
 def fold_gap(m: Manipulator) -> float:
-    """Smallest ``|F| / max|F|`` at the critical points of ``F`` near zero.
+    """Normalised distance to the nearest manipulator where two folds merge.
 
-    Near 0 when two folds nearly coincide (the singular curves nearly touch:
-    a change of the aspects and of the critical curves' topology); used by
-    :func:`cuspidal.classify.classify` to flag such manipulators as
-    degenerate.  ``inf`` when ``F`` has no critical point (impossible) .
+    Two folds merge (the singular curves touch: the aspects and the topology
+    of the critical curves change) where ``F`` has a double zero, i.e. at a
+    critical point ``theta*`` of ``F`` (``F' = 0``) with ``F(theta*) = 0``.
+    To first order in the parameters ``(d3, d4, r2, r3)`` (``theta*`` moves,
+    but ``F' = 0`` there) the distance to that surface is ``|F(theta*)| /
+    |grad F(theta*)|``, the gradient taken in the parameters; the smallest over
+    the critical points is returned, comparable with
+    :data:`~cuspidal.tolerances.DEGENERACY_TOL` as the distances of
+    :mod:`cuspidal.surfaces` are.  ``inf`` when ``F`` has no critical point.
     """
     _require_offset(m)
     crit = trig_roots(_fold_derivative, m, 4)
     if len(crit) == 0:
         return float("inf")
-    th = np.linspace(-np.pi, np.pi, 257)
-    scale = float(np.max(np.abs(fold_function(m, th))))
-    return float(np.min(np.abs(fold_function(m, crit)))) / scale
+    c3, s3, A, _, D = _parts(m, crit)
+    W2 = A * A + m.r3 * m.r3
+    F = W2 * D * D - A * A * s3 * s3
+    grad = np.stack([
+        2 * A * D * D + 2 * W2 * D * s3 - 2 * A * s3 * s3,   # d/d d3
+        2 * A * c3 * D * D - 2 * A * c3 * s3 * s3,           # d/d d4
+        -2 * W2 * D * c3,                                    # d/d r2
+        2 * m.r3 * D * D,                                    # d/d r3
+    ])
+    norm = np.linalg.norm(grad, axis=0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        dist = np.where(norm > 0, np.abs(F) / norm, np.inf)
+    return float(np.min(dist))
 
 
 def _fold_derivative(m: Manipulator, th3):
