@@ -11,13 +11,16 @@ separating surface nearly coincide in its own critical curves, each
 measured where it is computed (:func:`offset_events`):
 
 * ``d4^2 = d3^2 + r2^2`` within ``DEGENERACY_TOL`` (normalised distance);
-* two folds about to merge (a critical value of ``F`` near 0, relative,
+* two folds about to merge (the first-order distance in parameter space to
+  the manipulators where a critical value of ``F`` vanishes,
   :func:`cuspidal.offset_pieces.fold_gap`): the singular curves touch, the
   aspects and the critical curves change;
-* a node near ``z = 0`` (a node and its mirror merge);
+* a node near ``z = 0`` (a node and its mirror merge: two critical curves
+  cross the axis at one point, the images of two folds coincide);
 * two nodes (or three curves) near one point: a tangency or a triple point
   of the critical curves;
-* two cusps near one point (a swallowtail is born or dies);
+* two cusps with nearly the same ``theta3`` (a swallowtail is born or dies;
+  measured along the arc, as the cusps' images may be close without that);
 * a cusp near another piece of the critical curves (a cusp crosses a curve).
 
 The point events (the first, second, third and last) are compared with
@@ -36,7 +39,7 @@ import numpy as np
 from .curve_pieces import level_crossings, monotone_pieces
 from .cusps import cusp_points
 from .kinematics import Manipulator
-from .offset_pieces import crossing_points, fold_gap
+from .offset_pieces import arcs, crossing_points, fold_gap, section_point
 from .tolerances import DEGENERACY_TOL, OFFSET_CUSP_LEVEL_TOL, OFFSET_MERGE_TOL
 
 __all__ = ["offset_events", "LINE_FAMILY", "FOLD_MERGE", "NODE_ON_AXIS", "NODES_MERGE",
@@ -94,23 +97,34 @@ def offset_events(m: Manipulator) -> tuple[str, ...]:
         out.append(FOLD_MERGE)
     pieces = monotone_pieces(m)
     height = max(1.0, max((p.zhi for p in pieces), default=1.0))
-    nodes = crossing_points(m, [(p.branch, p.a, p.b, p.za, p.zb) for p in pieces])
-    if len(nodes) and float(np.min(nodes[:, 1])) < DEGENERACY_TOL * height:
+    nodes = crossing_points(m)
+    # a node on z = 0: two curves cross the axis at one point, i.e. the images of
+    # two folds coincide (a node just above the axis is also looked at)
+    ends = np.array([e for lo_hi in arcs(m) for e in lo_hi])
+    axis_rho = section_point(m, ends)[0][:, None]
+    near_axis = _close_pairs(axis_rho, DEGENERACY_TOL * height)
+    if near_axis or (len(nodes) and float(np.min(nodes[:, 1])) < DEGENERACY_TOL * height):
         out.append(NODE_ON_AXIS)
     if _close_pairs(nodes, OFFSET_MERGE_TOL * height):
         out.append(NODES_MERGE)
     cp = cusp_points(m)
-    cusps = cp.points[cp.points[:, 1] >= 0.0] if len(cp) else np.empty((0, 2))
-    if _close_pairs(cusps, OFFSET_MERGE_TOL * height):
-        out.append(CUSPS_MERGE)
-    for rho_c, z_c in cusps:
-        # the other pieces spanning the cusp's level (not the two ending at the cusp)
-        eps = OFFSET_CUSP_LEVEL_TOL * height
-        others = [p for p in pieces if p.zlo + eps < z_c < p.zhi - eps]
-        if not others:
-            continue
-        r = level_crossings(m, others, np.full(len(others), z_c))
-        if np.any(np.abs(r - rho_c) < DEGENERACY_TOL * height):
+    upper = cp.points[:, 1] >= 0.0 if len(cp) else np.zeros(0, dtype=bool)
+    cusps = cp.points[upper] if len(cp) else np.empty((0, 2))
+    if len(cusps) > 1:
+        # two cusps merge where their theta3 along the arc meet (their images may be
+        # close without that: a small swallowtail)
+        t3 = cp.theta[upper][:, 2]
+        gap = np.abs(np.angle(np.exp(1j * (t3[:, None] - t3[None, :]))))
+        gap[np.diag_indices(len(t3))] = np.inf
+        if np.min(gap) < OFFSET_MERGE_TOL:
+            out.append(CUSPS_MERGE)
+    # the other pieces spanning each cusp's level (not the two ending at the cusp), in one call
+    eps = OFFSET_CUSP_LEVEL_TOL * height
+    which = [(c, p) for c, (_, z_c) in enumerate(cusps) for p in pieces
+             if p.zlo + eps < z_c < p.zhi - eps]
+    if which:
+        r = level_crossings(m, [p for _, p in which], np.array([cusps[c, 1] for c, _ in which]))
+        gap = np.abs(r - np.array([cusps[c, 0] for c, _ in which]))
+        if np.any(gap < DEGENERACY_TOL * height):
             out.append(CUSP_ON_CURVE)
-            break
     return tuple(out)

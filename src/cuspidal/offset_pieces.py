@@ -21,7 +21,7 @@ them), which cut the arcs into the pieces the sweep of
 where two pieces cross (the nodes), found directly from the pieces.
 
 :func:`fold_gap` measures how near two folds are to merging (the singular
-curves about to touch): the critical values of ``F`` are found as the roots
+curves about to touch), in parameter space: the critical points of ``F`` are found as the roots
 on the unit circle of the polynomial in ``w = exp(i theta3)`` whose
 coefficients are the exact discrete Fourier coefficients of ``F'``
 (:func:`trig_roots`).
@@ -32,6 +32,8 @@ wraps them into its ``Piece``.
 """
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 from numpy.typing import ArrayLike
 
@@ -41,12 +43,12 @@ from .tolerances import (
     CROSS_BISECTIONS,
     LEVEL_TOL,
     OFFSET_CROSSING_GRID,
+    OFFSET_CROSSING_ITERATIONS,
     OFFSET_FOLD_VALUE_TOL,
     OFFSET_MONOTONE_CHECKS,
     OFFSET_POLISH_ITERATIONS,
     OFFSET_UNIT_CIRCLE_TOL,
     PIECE_MIN_LENGTH,
-    OFFSET_CROSSING_ITERATIONS,
 )
 
 __all__ = [
@@ -99,9 +101,11 @@ def section_point(m: Manipulator, th3: ArrayLike):
     Meaningful on the arcs (``F >= 0``); ``z`` is clamped to 0 outside.
     """
     _, s3, A, B, D = _parts(m, th3)
+    A2, D2 = A * A, D * D
+    F = (A2 + m.r3 * m.r3) * D2 - A2 * s3 * s3
     with np.errstate(divide="ignore", invalid="ignore"):
         rho = np.hypot(1.0 - A * s3 / D, B)
-        z = np.sqrt(np.maximum(fold_function(m, th3), 0.0)) / np.abs(D)
+        z = np.sqrt(np.maximum(F, 0.0)) / np.abs(D)
     return rho, z
 
 
@@ -168,20 +172,35 @@ def arcs(m: Manipulator) -> list[tuple[float, float]]:
 
 
 def fold_gap(m: Manipulator) -> float:
-    """Smallest ``|F| / max|F|`` at the critical points of ``F`` near zero.
+    """Normalised distance to the nearest manipulator where two folds merge.
 
-    Near 0 when two folds nearly coincide (the singular curves nearly touch:
-    a change of the aspects and of the critical curves' topology); used by
-    :func:`cuspidal.classify.classify` to flag such manipulators as
-    degenerate.  ``inf`` when ``F`` has no critical point (impossible) .
+    Two folds merge (the singular curves touch: the aspects and the topology
+    of the critical curves change) where ``F`` has a double zero, i.e. at a
+    critical point ``theta*`` of ``F`` (``F' = 0``) with ``F(theta*) = 0``.
+    To first order in the parameters ``(d3, d4, r2, r3)`` (``theta*`` moves,
+    but ``F' = 0`` there) the distance to that surface is ``|F(theta*)| /
+    |grad F(theta*)|``, the gradient taken in the parameters; the smallest over
+    the critical points is returned, comparable with
+    :data:`~cuspidal.tolerances.DEGENERACY_TOL` as the distances of
+    :mod:`cuspidal.surfaces` are.  ``inf`` when ``F`` has no critical point.
     """
     _require_offset(m)
     crit = trig_roots(_fold_derivative, m, 4)
     if len(crit) == 0:
         return float("inf")
-    th = np.linspace(-np.pi, np.pi, 257)
-    scale = float(np.max(np.abs(fold_function(m, th))))
-    return float(np.min(np.abs(fold_function(m, crit)))) / scale
+    c3, s3, A, _, D = _parts(m, crit)
+    W2 = A * A + m.r3 * m.r3
+    F = W2 * D * D - A * A * s3 * s3
+    grad = np.stack([
+        2 * A * D * D + 2 * W2 * D * s3 - 2 * A * s3 * s3,   # d/d d3
+        2 * A * c3 * D * D - 2 * A * c3 * s3 * s3,           # d/d d4
+        -2 * W2 * D * c3,                                    # d/d r2
+        2 * m.r3 * D * D,                                    # d/d r3
+    ])
+    norm = np.linalg.norm(grad, axis=0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        dist = np.where(norm > 0, np.abs(F) / norm, np.inf)
+    return float(np.min(dist))
 
 
 def _fold_derivative(m: Manipulator, th3):
@@ -213,6 +232,12 @@ def monotone_pieces(m: Manipulator) -> list[tuple[int, float, float, float, floa
         If ``|z|`` is not monotone on a piece (a turning point of the height
         was missed: the manipulator is very near a degenerate one).
     """
+    _require_offset(m)
+    return list(_cached_pieces(m))
+
+
+@lru_cache(maxsize=1024)
+def _cached_pieces(m: Manipulator) -> tuple:
     out = []
     for k, bp in enumerate(breakpoints(m)):
         _, zb = section_point(m, bp)
@@ -229,7 +254,7 @@ def monotone_pieces(m: Manipulator) -> list[tuple[int, float, float, float, floa
                 raise RuntimeError(f"|z| is not monotone on a critical-curve piece of {m} "
                                    f"(theta3 in [{a:.6g}, {b:.6g}]): a turning point was missed")
             out.append((k, a, b, float(zb[i]), float(zb[i + 1])))
-    return out
+    return tuple(out)
 
 
 def _rho_at(m: Manipulator, a, b, inc, level) -> np.ndarray:
@@ -259,6 +284,26 @@ def crossing_levels(m: Manipulator, pieces=None) -> list[float]:
 def crossing_points(m: Manipulator, pieces=None) -> np.ndarray:
     """Points ``(rho, z)``, ``z >= 0``, where two pieces of :func:`monotone_pieces` cross.
 
+    Without ``pieces`` (those of :func:`monotone_pieces`) the result is cached
+    per manipulator (read-only array): the sweep and the degeneracy check
+    both need it.
+    """
+    if pieces is None:
+        _require_offset(m)
+        return _cached_crossings(m)
+    return _crossings(m, pieces)
+
+
+@lru_cache(maxsize=1024)
+def _cached_crossings(m: Manipulator) -> np.ndarray:
+    out = _crossings(m, None)
+    out.setflags(write=False)
+    return out
+
+
+def _crossings(m: Manipulator, pieces) -> np.ndarray:
+    """:func:`crossing_points` computed.
+
     Every piece's ``rho`` is found on a grid of
     :data:`~cuspidal.tolerances.OFFSET_CROSSING_GRID` levels over the section's
     height and at the ends of each pair's common range; a change of the sign
@@ -281,9 +326,9 @@ def crossing_points(m: Manipulator, pieces=None) -> np.ndarray:
     V = np.unique(np.concatenate([grid, zlo, zhi]))
     n = len(ps)
     inside = (V[None, :] >= zlo[:, None]) & (V[None, :] <= zhi[:, None])
-    I, K = np.nonzero(inside)
+    ip, K = np.nonzero(inside)
     rho = np.full(inside.shape, np.nan)
-    rho[I, K] = _rho_at(m, P[I, 0], P[I, 1], inc[I], V[K])
+    rho[ip, K] = _rho_at(m, P[ip, 0], P[ip, 1], inc[ip], V[K])
     scale = max(1.0, float(np.nanmax(np.abs(rho))))
     brackets = []
     for i in range(n):

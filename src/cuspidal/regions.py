@@ -327,6 +327,12 @@ def workspace_regions(m: Manipulator) -> Regions:
     line.  Tiny regions (near cusps, near the images of singular lines) are
     found because their bounding pieces are, whatever their size.
 
+    With an offset ``r3 != 0`` the same sweep runs on the pieces of
+    :mod:`cuspidal.offset_pieces` (the critical curves over ``theta3``,
+    between the folds on ``z = 0``; the section keeps its symmetry
+    ``z -> -z``), with the crossings of the pieces found directly
+    (:func:`cuspidal.offset_pieces.crossing_levels`) added to the node levels.
+
     Parameters
     ----------
     m : Manipulator
@@ -355,6 +361,11 @@ def workspace_regions(m: Manipulator) -> Regions:
     >>> from cuspidal import Manipulator
     >>> workspace_regions(Manipulator(2, 1.5, 1)).counts()
     [0, 2, 4]
+
+    Table 4 (e) with an offset ``r3 = 1``: four regions with four solutions.
+
+    >>> workspace_regions(Manipulator(0.75, 0.85, 0.52, r3=1.0)).counts()
+    [0, 0, 2, 4, 4, 4, 4]
     """
     check_manipulator(m)
     for name in ("d3", "d4", "r2"):
@@ -364,7 +375,7 @@ def workspace_regions(m: Manipulator) -> Regions:
     nodes = node_points(m)
     lv += [abs(float(z)) for z in nodes.z]
     if m.r3 != 0.0:  # the crossings of the pieces, found directly (offset_pieces)
-        lv += crossing_levels(m, [(p.branch, p.a, p.b, p.za, p.zb) for p in pieces])
+        lv += crossing_levels(m)
     levels, slab_pieces, mids, band_rho, order = _sweep(m, pieces, lv)
     nsl = len(levels)
     owners, S, counts = _sample_bands(m, levels, mids, band_rho)
