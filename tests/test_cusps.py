@@ -1,5 +1,7 @@
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
 from cuspidal import Manipulator, count_cusps, cusp_points
@@ -333,3 +335,20 @@ def test_count_cusps_r3_validates():
     with pytest.raises(ValueError, match="must broadcast"):
         count_cusps(np.ones(3), 1.0, 1.0, np.ones(2))
     assert count_cusps(2.0, 1.5, 1.0, -0.0) == count_cusps(2.0, 1.5, 1.0)
+
+
+_length = st.floats(0.05, 3.0)
+
+
+@settings(max_examples=60, deadline=None)
+@given(_length, _length, _length, st.floats(-2.0, 2.0), st.floats(0.0, 2.0))
+def test_count_cusps_r3_invariants(d3, d4, r2, r3, more):
+    """Even, at most 12, the same for -r3, never smaller for a larger |r3|,
+    and the same as the number of cusp points built."""
+    n = int(count_cusps(d3, d4, r2, r3))
+    assert n % 2 == 0 and 0 <= n <= 12
+    assert count_cusps(d3, d4, r2, -r3) == n
+    bigger = abs(r3) + more
+    assert count_cusps(d3, d4, r2, bigger) >= n or abs(more) < 1e-9
+    if r3 != 0.0:
+        assert len(cusp_points(Manipulator(d3, d4, r2, r3))) == n

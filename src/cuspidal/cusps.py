@@ -312,6 +312,10 @@ def _count_cusps_flat_r3(d3: np.ndarray, d4: np.ndarray, r2: np.ndarray,
         chain, ok = sturm_chain(cusp_sextic(d3, d4, r2))
     h = cusp_admissibility(d3, d4, r2, r3)
     h = h / np.max(np.abs(h), axis=-1, keepdims=True)
+    # the leading coefficient r2^2 ((d3 - d4)^2 + r3^2) can underflow (d3 = d4
+    # and a tiny r3): H has a root near t = inf; such rows are redone below
+    tiny = np.abs(h[:, 0]) <= CUSP_LEAD_ZERO_TOL
+    h[tiny, 0] = 1.0
     roots = batch_roots(h)
     real = np.abs(roots.imag) <= CUSP_REAL_ROOT_TOL * (1.0 + np.abs(roots))
     b = np.sort(np.where(real, roots.real, np.inf), axis=-1)  # real roots first, padded
@@ -327,7 +331,7 @@ def _count_cusps_flat_r3(d3: np.ndarray, d4: np.ndarray, r2: np.ndarray,
     # split by the tolerance) is redone below.
     n = sum(v[j] - v[j + 1] for j in range(0, 9, 2))
     out = 2 * n
-    bad = ~ok | (nreal % 2 == 1)
+    bad = ~ok | (nreal % 2 == 1) | tiny
     if np.any(bad):
         *_, adm = _cusp_candidates_r3(d3[bad], d4[bad], r2[bad], r3[bad])
         out[bad] = 2 * adm.sum(axis=-1)
