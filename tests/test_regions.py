@@ -210,3 +210,23 @@ def test_offset_regions_random_manipulators_against_forward_kinematics():
         regions = workspace_regions(m)
         samples = np.array([r.sample for r in regions.regions])
         assert preimage_count(m, samples, n=1600).tolist() == [r.n_ik for r in regions.regions], m
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("key", ["b", "g"])
+@pytest.mark.parametrize("r3", OFFSETS)
+def test_offset_region_counts_more_examples(key, r3):
+    m = Manipulator(*EXAMPLES[key], r3=r3)
+    regions = workspace_regions(m)
+    samples = np.array([r.sample for r in regions.regions])
+    assert preimage_count(m, samples, n=1200).tolist() == [r.n_ik for r in regions.regions]
+
+
+@pytest.mark.slow
+def test_offset_region_next_to_the_axis():
+    """Table 4 (c) with r3 = 1: a region sampled at rho = 0.01 (next to the z axis,
+    where rho = |.| folds the mesh: a finer mesh is needed there)."""
+    m = Manipulator(0.21, 0.21, 0.2, r3=1.0)
+    regions = workspace_regions(m)
+    samples = np.array([r.sample for r in regions.regions])
+    assert preimage_count(m, samples, n=2400).tolist() == [r.n_ik for r in regions.regions]
