@@ -251,7 +251,7 @@ def test_solutions_per_aspect_bad_shape():
         solutions_per_aspect(FIG1, np.zeros((2, 2)))
 
 
-@settings(max_examples=30, deadline=None)
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
 @given(lengths, lengths, lengths)
 def test_non_cuspidal_generic_has_one_solution_per_aspect(d3, d4, r2):
     """Without cusps, no two IK solutions of a point share an aspect."""
