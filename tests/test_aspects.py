@@ -5,17 +5,18 @@ from scipy import ndimage
 from cuspidal import Manipulator, aspects, crossing_points, is_generic
 
 
-def grid_components(m, n=1200, hole=0.0, samples=None):
+def grid_components(m, n=1200, hole=0.0, samples=None, points=None):
     """Components of the torus minus {det J = 0}, from a sign grid with wrap.
 
-    ``hole``: pixels closer than this to a crossing point are removed, which
-    cuts regions that touch only there (the strict definition).
+    ``hole``: pixels closer than this to a crossing point (``points``, by
+    default :func:`crossing_points`) are removed, which cuts regions that
+    touch only there (the strict definition).
     """
     th = np.linspace(-np.pi, np.pi, n, endpoint=False) + np.pi / n
     t2, t3 = np.meshgrid(th, th, indexing="ij")
     s = np.sign(m.det_jacobian(t2, t3))
     mask_keep = np.ones_like(s, dtype=bool)
-    for c2, c3 in crossing_points(m):
+    for c2, c3 in (crossing_points(m) if points is None else points):
         d2 = np.angle(np.exp(1j * (t2 - c2)))
         d3 = np.angle(np.exp(1j * (t3 - c3)))
         mask_keep &= np.hypot(d2, d3) > hole
@@ -82,3 +83,42 @@ def test_aspect_samples_lie_in_distinct_aspects(p):
     # the hole must be wide enough for the pinched regions to span pixels
     comp = grid_components(m, n=3000, hole=0.06, samples=a.samples)
     assert None not in comp and len(set(comp)) == a.n_aspects
+
+
+def _on_tangency_surface(name, d3, r2, lo, hi):
+    """A float d4 in (lo, hi) where the surface changes sign (bisection on exact signs)."""
+    from cuspidal import surfaces
+
+    s = surfaces.surface(name)
+    sa = s.exact_sign(d3, lo, r2)
+    assert sa * s.exact_sign(d3, hi, r2) < 0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if mid in (lo, hi):
+            break
+        lo, hi = (mid, hi) if s.exact_sign(d3, mid, r2) == sa else (lo, mid)
+    return lo
+
+
+@pytest.mark.parametrize("name,d3,r2,lo,hi", [
+    ("cusp_on_z0_plus", 0.6, 1.5, 0.7, 0.9), ("cusp_on_z0_minus", 2.0, 1.0, 2.5, 3.0),
+    ("cusp_on_z0_plus", 0.75, 0.52, 0.78, 1.5)])
+def test_exactly_on_a_tangency_surface_the_touching_point_is_one_crossing(name, d3, r2, lo, hi):
+    """On cusp_on_z0_+- an F1 line touches an F2 curve at theta2 = 0 or pi: the two
+    crossings (or none, by rounding) are one touching point, and the counts are
+    those of the side where the lens between the two crossings has collapsed.
+
+    (A sign grid cannot check the point itself: the band between the touching
+    curves is thinner than a pixel near the touching point.)"""
+    from cuspidal import surfaces
+    from cuspidal.classify import side_points
+
+    m = Manipulator(d3, _on_tangency_surface(name, d3, r2, lo, hi), r2)
+    a = aspects(m)  # used to raise RuntimeError (cannot follow the curves)
+    assert a.tangency
+    t2 = np.abs(a.crossings[:, 0])
+    assert np.any(np.isclose(t2, 0.0) | np.isclose(t2, np.pi))
+    sides = [aspects(Manipulator(*q)) for q in side_points(m, surfaces.surface(name).label, 1e-6)]
+    assert not any(s.tangency for s in sides)
+    assert sorted(s.n_aspects for s in sides) == [a.n_aspects, a.n_aspects + 1]  # + the lens
+    assert a.n_aspects_merged in {s.n_aspects_merged for s in sides}

@@ -44,8 +44,8 @@ from numpy.typing import ArrayLike
 from .ik import section_ik
 from .kinematics import Manipulator, check_manipulator
 from .numerics import TWO_PI, UnionFind, wrap
-from .singularities import crossing_points, f1_theta3, f2_theta3
-from .tolerances import CROSSING_DECIMALS, PINCH_TOL
+from .singularities import crossing_points, f1_theta3, f2_cos_theta2, f2_theta3
+from .tolerances import CROSSING_DECIMALS, PINCH_TOL, TANGENCY_C2_TOL
 from .validation import real_array
 
 __all__ = ["Aspects", "aspects", "aspect_index", "solutions_per_aspect"]
@@ -122,6 +122,31 @@ def _follow_crossing(m: Manipulator, left: list[int], right: list[int], v: np.nd
     raise RuntimeError(f"cannot follow the singular curves of {m} across a crossing")
 
 
+def _crossings(m: Manipulator) -> tuple[np.ndarray, bool]:
+    """The crossing points of the F1 lines with the F2 curves, tangencies snapped.
+
+    As :func:`cuspidal.singularities.crossing_points`, except where an F1
+    line is tangent to an F2 curve to rounding (``||cos theta2| - 1| <=
+    TANGENCY_C2_TOL``, the surfaces ``cusp_on_z0_minus``/``cusp_on_z0_plus``):
+    there the two crossings ``theta2 = +-arccos(c2)`` (or none, when rounding
+    puts ``|c2|`` just above 1) are one touching point at ``theta2 = 0`` or
+    ``pi``.  Returns ``(points, snapped)``.
+    """
+    pts, snapped = [], False
+    for a in f1_theta3(m):
+        c2 = f2_cos_theta2(m, a)
+        if c2 is None or abs(c2) > 1.0 + TANGENCY_C2_TOL:
+            continue
+        if abs(c2) >= 1.0 - TANGENCY_C2_TOL:
+            snapped = True
+            pts.append((0.0 if c2 > 0 else float(wrap(np.pi)), float(wrap(a))))
+            continue
+        t2 = float(np.arccos(c2))
+        for th2 in {t2, -t2}:
+            pts.append((float(wrap(th2)), float(wrap(a))))
+    return np.array(pts, dtype=float).reshape(-1, 2), snapped
+
+
 def aspects(m: Manipulator) -> Aspects:
     """Aspects of ``m`` with both counting conventions (see module doc).
 
@@ -149,7 +174,7 @@ def aspects(m: Manipulator) -> Aspects:
     """
     check_manipulator(m)
     ncurves = 2 + len(f1_theta3(m))
-    cross = crossing_points(m)
+    cross, snapped = _crossings(m)
     if len(cross) == 0:
         vals = _curve_values(m, 0.0)
         order = _cyclic_order(vals)
@@ -157,7 +182,7 @@ def aspects(m: Manipulator) -> Aspects:
         tangency = m.d3 == m.d4
         return Aspects(ncurves, ncurves, cross, samples, tangency)
     c2s = np.unique(np.round(cross[:, 0], CROSSING_DECIMALS))
-    tangency = len(c2s) < len(cross)
+    tangency = snapped or len(c2s) < len(cross)
     n = len(c2s)
     # interval j = (c2s[j], c2s[j+1]) cyclically
     mids = [

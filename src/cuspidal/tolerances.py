@@ -115,6 +115,16 @@ CROSSING_DECIMALS = 13
 #: Two singular curves meet at a crossing when their ``theta3`` differ by
 #: less than this (radians) there.
 PINCH_TOL = 1e-9
+#: An F1 line is tangent to an F2 curve (:mod:`cuspidal.aspects`; the surfaces
+#: ``cusp_on_z0_minus``/``cusp_on_z0_plus``) when its crossing condition
+#: ``cos theta2 = c2`` has ``||c2| - 1| <= TANGENCY_C2_TOL``: ``c2`` is a ratio
+#: of sines and cosines accurate to a few ulps (~1e-15), and ``arccos`` near
+#: ``+-1`` turns an error of 1e-16 in ``c2`` into 1.5e-8 in ``theta2``, so the
+#: two crossings ``+-arccos(c2)`` (or none) of a tangency to rounding are one
+#: touching point.  ``1e-12`` (1e4 roundings; ``theta2`` within 1.4e-6 of 0 or
+#: ``pi``) is reached only within about 1e-12 of those surfaces, far inside
+#: :data:`DEGENERACY_TOL`, where the manipulator is reported degenerate.
+TANGENCY_C2_TOL = 1e-12
 
 # regions of the section
 #: Levels of the sweep closer than this (relative to the height of the
