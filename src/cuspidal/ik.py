@@ -42,7 +42,8 @@ from .tolerances import (
 )
 from .validation import check_shape, real_array
 
-__all__ = ["ik", "n_ik", "exact_n_ik", "count_real_roots", "section_ik", "lift_theta2"]
+__all__ = ["ik", "n_ik", "exact_n_ik", "exact_n_ik_rational", "count_real_roots", "section_ik",
+           "lift_theta2"]
 
 
 def _validate_point(point: object) -> np.ndarray:
@@ -171,24 +172,51 @@ def exact_n_ik(m: Manipulator, rho: ArrayLike, z: ArrayLike) -> np.ndarray:
         rho, z = np.broadcast_arrays(rho, z)
     except ValueError as exc:
         raise ValueError(f"rho and z must broadcast; got shapes {rho.shape}, {z.shape}") from exc
+    out = np.zeros(rho.shape, dtype=int)
+    for idx in np.ndindex(rho.shape):
+        out[idx] = _exact_count(m, _fmpq(rho[idx]), _fmpq(z[idx]))
+    return out
+
+
+def _exact_count(m: Manipulator, rq: flint.fmpq, zq: flint.fmpq) -> int:
+    """The number of distinct real roots of the quartic at the rational point ``(rq, zq)``."""
     d3, d4, r2 = (_fmpq(v) for v in m.params)
     L = d3 * d3 + d4 * d4 + r2 * r2
     m3, m4, m5 = 2 * r2 * d3 * d4 * d4, d4 * d4 * (r2 * r2 + 1), d3 * d3 * d4 * d4
-    out = np.zeros(rho.shape, dtype=int)
-    for idx in np.ndindex(rho.shape):
-        rq, zq = _fmpq(rho[idx]), _fmpq(z[idx])
-        Z = zq * zq
-        R = rq * rq + Z
-        m0 = -(R - Z) + r2 * r2 + (R + 1 - L) ** 2 / 4
-        m1 = (L - R + 1) * d4 * r2
-        m2 = (L - R - 1) * d4 * d3
-        co = [m5 - m2 + m0, -2 * m3 + 2 * m1, -2 * m5 + 4 * m4 + 2 * m0, 2 * m3 + 2 * m1, m5 + m2 + m0]
-        poly = flint.fmpq_poly(co[::-1]).numer()
-        n = 1 if co[0] == 0 else 0
-        if poly.degree() > 0:
-            n += sum(1 for r, _ in poly.complex_roots() if r.imag == 0)
-        out[idx] = n
-    return out
+    Z = zq * zq
+    R = rq * rq + Z
+    m0 = -(R - Z) + r2 * r2 + (R + 1 - L) ** 2 / 4
+    m1 = (L - R + 1) * d4 * r2
+    m2 = (L - R - 1) * d4 * d3
+    co = [m5 - m2 + m0, -2 * m3 + 2 * m1, -2 * m5 + 4 * m4 + 2 * m0, 2 * m3 + 2 * m1, m5 + m2 + m0]
+    poly = flint.fmpq_poly(co[::-1]).numer()
+    n = 1 if co[0] == 0 else 0
+    if poly.degree() > 0:
+        n += sum(1 for r, _ in poly.complex_roots() if r.imag == 0)
+    return n
+
+
+def exact_n_ik_rational(m: Manipulator, rho, z) -> np.ndarray:
+    """:func:`exact_n_ik` at points given exactly: ``rho``, ``z`` are sequences of
+    ``mpmath.mpf`` (binary floats of any precision), ``fractions.Fraction`` or
+    floats, each taken as the exact rational it is.
+
+    Used by the certified route of :func:`cuspidal.workspace_regions`, whose
+    sample points are computed at raised precision.
+    """
+    check_manipulator(m)
+    return np.array([_exact_count(m, _to_fmpq(r), _to_fmpq(v)) for r, v in zip(rho, z)], dtype=int)
+
+
+def _to_fmpq(v) -> flint.fmpq:
+    """The exact rational value of an ``mpf``, ``Fraction``, int or float."""
+    if hasattr(v, "man_exp"):  # mpmath.mpf: man * 2^exp
+        man, ex = v.man_exp
+        man, ex = int(man), int(ex)
+        return flint.fmpq(man * 2**ex) if ex >= 0 else flint.fmpq(man, 2**-ex)
+    if hasattr(v, "numerator") and hasattr(v, "denominator") and not isinstance(v, float):
+        return flint.fmpq(int(v.numerator), int(v.denominator))
+    return _fmpq(v)
 
 
 def _beyond_reach(m: Manipulator, R: np.ndarray) -> np.ndarray:

@@ -15,9 +15,16 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .curve_pieces import Piece, abs_z, level_crossings, monotone_pieces, swap_levels
+from .curve_pieces import (
+    Piece,
+    PrecisePieces,
+    abs_z,
+    level_crossings,
+    monotone_pieces,
+    swap_levels,
+)
 from .cusps import CuspPoints, cusp_points
-from .ik import exact_n_ik, n_ik
+from .ik import exact_n_ik, exact_n_ik_rational, n_ik
 from .kinematics import Manipulator, check_manipulator
 from .nodes import node_points
 from .numerics import UnionFind
@@ -26,6 +33,8 @@ from .tolerances import (
     EVENT_MERGE_TOL,
     LEVEL_TOL,
     MAX_SWEEPS,
+    PRECISE_DPS,
+    PRECISE_MERGE_DIGITS_FRACTION,
     SAMPLE_HEIGHT_CAP,
 )
 from .validation import check_supported
@@ -98,7 +107,80 @@ class Regions:
         )
 
 
-def _slabs(m: Manipulator, pieces: list[Piece], lv: list[float]):
+class _FloatKernel:
+    """The arithmetic of the sweep in doubles (the default route)."""
+
+    def __init__(self, m: Manipulator):
+        self.m = m
+        self.pieces = monotone_pieces(m)
+        self.has_cusps = len(cusp_points(m)) > 0
+
+    def level_tol(self, zmax) -> float:
+        return LEVEL_TOL * max(1.0, zmax)
+
+    def crossings(self, pieces: list[Piece], levels) -> np.ndarray:
+        return level_crossings(self.m, pieces, np.array(levels, dtype=float))
+
+    def rho_at(self, th2, branch):
+        return float(abs_z(self.m, th2, branch)[0])
+
+    def swap_levels(self, ps, z_a, z_b) -> list:
+        return swap_levels(self.m, ps, z_a, z_b)
+
+    def merge(self, values) -> list:
+        """The distinct ``rho`` of one event line (rounded, merged to rounding)."""
+        pts = np.unique(np.round(np.array(values, dtype=float), EVENT_DECIMALS)) if values else []
+        merged: list = []
+        for v in pts:
+            if not merged or v - merged[-1] > EVENT_MERGE_TOL * max(1.0, v):
+                merged.append(v)
+        return merged
+
+    def count(self, S) -> np.ndarray:
+        return n_ik(self.m, S[:, 0].astype(float), S[:, 1].astype(float))
+
+    def exact_count(self, S) -> np.ndarray:
+        return exact_n_ik(self.m, S[:, 0].astype(float), S[:, 1].astype(float))
+
+
+class _PreciseKernel:
+    """The same sweep at ``dps`` digits (:class:`cuspidal.curve_pieces.PrecisePieces`),
+    every sample counted exactly (:func:`cuspidal.ik.exact_n_ik_rational`)."""
+
+    def __init__(self, m: Manipulator, dps: int):
+        self.m = m
+        self.geo = PrecisePieces(m, dps)
+        self.pieces = self.geo.pieces
+        self.has_cusps = self.geo.n_cusp_breaks > 0
+        self.ctx = self.geo.ctx
+        self.merge_tol = self.ctx.mpf(10) ** (-PRECISE_MERGE_DIGITS_FRACTION * dps)
+
+    def level_tol(self, zmax):
+        return self.geo.eps * max(1, zmax)
+
+    def crossings(self, pieces, levels) -> np.ndarray:
+        return np.array(self.geo.crossings(pieces, list(levels)), dtype=object)
+
+    def rho_at(self, th2, branch):
+        return self.geo.arc(th2, branch)[0]
+
+    def swap_levels(self, ps, z_a, z_b) -> list:
+        return self.geo.swap_levels(ps, z_a, z_b)
+
+    def merge(self, values) -> list:
+        merged: list = []
+        for v in sorted(values):
+            if not merged or v - merged[-1] > self.merge_tol * max(1, v):
+                merged.append(v)
+        return merged
+
+    def count(self, S) -> np.ndarray:
+        return exact_n_ik_rational(self.m, S[:, 0], S[:, 1])
+
+    exact_count = count
+
+
+def _slabs(m: Manipulator, kern, lv: list):
     """Slabs between consecutive levels, their pieces ordered by rho.
 
     Returns ``levels, slab_pieces, mids, band_rho, order, swaps`` where
@@ -107,30 +189,33 @@ def _slabs(m: Manipulator, pieces: list[Piece], lv: list[float]):
     empty when the levels are complete.  The order is compared at 2%, 25%,
     75% and 98% of the slab's height with the order at its middle.
     """
-    lv = np.unique(np.array(lv))
+    pieces = kern.pieces
+    lv = sorted(lv)
     zmax = lv[-1]
-    tol = LEVEL_TOL * max(1.0, zmax)  # the same tolerance as for ends on event lines
+    tol = kern.level_tol(zmax)  # the same tolerance as for ends on event lines
     keep = [lv[0]]
     for v in lv[1:]:
         if v - keep[-1] > tol:
             keep.append(v)
-    levels = np.array(keep)
+    levels = np.array(keep, dtype=float if isinstance(kern, _FloatKernel) else object)
     nsl = len(levels)
     slab_pieces: list[list[int]] = []
     mids, fracs = [], (0.5, 0.02, 0.25, 0.75, 0.98)
     for s in range(nsl):
         lo = levels[s]
-        hi = levels[s + 1] if s + 1 < nsl else np.inf
-        idx = [i for i, p in enumerate(pieces) if p.zlo <= lo + tol and p.zhi >= hi - tol]
+        hi = levels[s + 1] if s + 1 < nsl else None
+        # the top slab (hi None) holds no piece: none reaches above the top level
+        idx = [] if hi is None else [i for i, p in enumerate(pieces)
+                                     if p.zlo <= lo + tol and p.zhi >= hi - tol]
         slab_pieces.append(idx)
-        mids.append([lo + f * (hi - lo) for f in fracs] if np.isfinite(hi) else [lo + 1.0] * 5)
+        mids.append([lo + f * (hi - lo) for f in fracs] if hi is not None else [lo + 1] * 5)
     all_p, all_l = [], []
     for s, idx in enumerate(slab_pieces):
         for f in range(len(fracs)):
             for i in idx:
                 all_p.append(i)
                 all_l.append(mids[s][f])
-    rho_all = level_crossings(m, [pieces[i] for i in all_p], np.array(all_l))
+    rho_all = kern.crossings([pieces[i] for i in all_p], all_l)
     band_rho: list[np.ndarray] = []
     order: list[list[int]] = []
     swaps: list[float] = []
@@ -144,16 +229,16 @@ def _slabs(m: Manipulator, pieces: list[Piece], lv: list[float]):
         for f in range(1, len(fracs)):
             if not np.array_equal(np.argsort(r3[f]), o):
                 z_a, z_b = sorted((mids[s][f], mids[s][0]))
-                swaps += swap_levels(m, [pieces[i] for i in idx], z_a, z_b)
+                swaps += kern.swap_levels([pieces[i] for i in idx], z_a, z_b)
     return levels, slab_pieces, [mm[0] for mm in mids], band_rho, order, swaps
 
 
-def _sweep(m: Manipulator, pieces: list[Piece], lv: list[float]):
+def _sweep(m: Manipulator, kern, lv: list):
     """:func:`_slabs` on the levels ``lv``, adding the levels of crossings found
     inside a slab (a safety net) until there are none."""
     extra: list[float] = []
     for _ in range(MAX_SWEEPS):
-        out = _slabs(m, pieces, lv + extra)
+        out = _slabs(m, kern, lv + extra)
         swaps = out[-1]
         if not swaps:
             return out[:-1]
@@ -163,7 +248,7 @@ def _sweep(m: Manipulator, pieces: list[Piece], lv: list[float]):
     raise RuntimeError(f"the critical curves of {m} could not be ordered")
 
 
-def _sample_bands(m: Manipulator, levels, mids, band_rho):
+def _sample_bands(m: Manipulator, kern, levels, mids, band_rho):
     """One sample per band of every slab: ``owners`` (slab, band), points, counts.
 
     Each sample row is ``(rho, z, weight)``, the weight being the band's
@@ -172,22 +257,23 @@ def _sample_bands(m: Manipulator, levels, mids, band_rho):
     samples, owners = [], []
     for s in range(len(levels)):
         r = band_rho[s]
-        edges = np.concatenate([[0.0], r, [r[-1] + 1.0 if len(r) else 1.0]])
+        edges = [0.0] + list(r) + [r[-1] + 1 if len(r) else 1.0]
         for bnd in range(len(r) + 1):
             lo_r, hi_r = edges[bnd], edges[bnd + 1]
-            rr = 0.5 * (lo_r + hi_r) if bnd < len(r) else hi_r
+            rr = (lo_r + hi_r) / 2 if bnd < len(r) else hi_r
             samples.append((rr, mids[s], (hi_r - lo_r) * (min(mids[s], SAMPLE_HEIGHT_CAP))))
             owners.append((s, bnd))
-    S = np.array(samples)
-    return owners, S, n_ik(m, S[:, 0], S[:, 1])
+    S = np.array(samples, dtype=float if isinstance(kern, _FloatKernel) else object)
+    return owners, S, kern.count(S)
 
 
-def _event_rho(m: Manipulator, pieces: list[Piece], levels, order, etol: float):
+def _event_rho(m: Manipulator, kern, levels, order, etol):
     """``rho`` of every piece on every event line it touches (its end or a crossing).
 
     Returns ``touch`` (per level, the pieces touching it) and ``ends``
     (``(level, piece) -> rho``).
     """
+    pieces = kern.pieces
     touch: list[tuple[int, list[int]]] = []
     ends: dict[tuple[int, int], float] = {}
     todo: list[tuple[int, int]] = []
@@ -199,17 +285,18 @@ def _event_rho(m: Manipulator, pieces: list[Piece], levels, order, etol: float):
         for i in touching:
             p = pieces[i]
             if abs(p.za - ze) <= etol:
-                ends[(s, i)] = float(abs_z(m, p.a, p.branch)[0])
+                ends[(s, i)] = kern.rho_at(p.a, p.branch)
             elif abs(p.zb - ze) <= etol:
-                ends[(s, i)] = float(abs_z(m, p.b, p.branch)[0])
+                ends[(s, i)] = kern.rho_at(p.b, p.branch)
             else:
                 todo.append((s, i))
-    crossed = level_crossings(m, [pieces[i] for _, i in todo], np.array([levels[s] for s, _ in todo]))
-    ends.update({key: float(r) for key, r in zip(todo, crossed)})
+    crossed = kern.crossings([pieces[i] for _, i in todo], [levels[s] for s, _ in todo])
+    ends.update({key: r if isinstance(kern, _PreciseKernel) else float(r)
+                 for key, r in zip(todo, crossed)})
     return touch, ends
 
 
-def _level_gaps(m: Manipulator, pieces: list[Piece], level: float, rho_at: dict, etol: float):
+def _level_gaps(m: Manipulator, kern, level, rho_at: dict, etol):
     """The gaps of one event line and the ``rho``-intervals lying on a curve.
 
     Pieces lying along the event line (both ends on it, e.g. a cusp a hair
@@ -217,36 +304,32 @@ def _level_gaps(m: Manipulator, pieces: list[Piece], level: float, rho_at: dict,
     inside their ``rho``-intervals (``flat``) join nothing.
     """
     flat = []
-    for p in pieces:
+    for p in kern.pieces:
         if abs(p.za - level) <= etol and abs(p.zb - level) <= etol:
-            ra = float(abs_z(m, p.a, p.branch)[0])
-            rb = float(abs_z(m, p.b, p.branch)[0])
+            ra = kern.rho_at(p.a, p.branch)
+            rb = kern.rho_at(p.b, p.branch)
             flat.append((min(ra, rb), max(ra, rb)))
     values = list(rho_at.values()) + [v for f in flat for v in f]
-    pts = np.unique(np.round(np.array(values), EVENT_DECIMALS)) if values else np.empty(0)
-    merged = []
-    for v in pts:
-        if not merged or v - merged[-1] > EVENT_MERGE_TOL * max(1.0, v):
-            merged.append(v)
-    gaps = [0.5 * merged[0]] if merged else [1.0]
-    gaps += [0.5 * (merged[i] + merged[i + 1]) for i in range(len(merged) - 1)]
+    merged = kern.merge(values)
+    gaps = [merged[0] / 2] if merged else [1.0]
+    gaps += [(merged[i] + merged[i + 1]) / 2 for i in range(len(merged) - 1)]
     if merged:
-        gaps.append(merged[-1] + 1.0)
+        gaps.append(merged[-1] + 1)
     return gaps, flat
 
 
-def _join_bands(m, pieces, levels, order, uf: UnionFind, etol: float) -> set:
+def _join_bands(m, kern, levels, order, uf: UnionFind, etol) -> set:
     """Join the bands of consecutive slabs through the gaps of each level.
 
     Returns the classes of the bands meeting the axis ``z = 0``.
     """
-    touch, ends = _event_rho(m, pieces, levels, order, etol)
+    touch, ends = _event_rho(m, kern, levels, order, etol)
     touches_axis = set()
     for s, touching in touch:
         below = order[s - 1] if s > 0 else []
         above = order[s]
         rho_at = {i: ends[(s, i)] for i in touching}
-        gaps, flat = _level_gaps(m, pieces, levels[s], rho_at, etol)
+        gaps, flat = _level_gaps(m, kern, levels[s], rho_at, etol)
         for g in gaps:
             if any(lo < g < hi for lo, hi in flat):
                 continue
@@ -291,24 +374,52 @@ def _collect_regions(m, uf: UnionFind, owners, counts, S, touches_axis, unbounde
     return regions
 
 
-def _recounted_regions(m, uf: UnionFind, owners, counts, S, touches_axis, unbounded) -> list[Region]:
+def _recounted_regions(m, kern, uf: UnionFind, owners, counts, S, touches_axis,
+                       unbounded) -> list[Region]:
     """:func:`_collect_regions`, counting every sample exactly when the float counts disagree.
 
     Near a critical curve a float count may take a close pair of complex
     roots for real ones; so when two samples of one region disagree, or a
     manipulator with cusps shows no region with four solutions, every sample
     is counted exactly (:func:`cuspidal.ik.exact_n_ik`) and the regions are
-    collected again (a failure now is of the sweep itself, raised as
-    ``RuntimeError``).
+    collected again; a failure then (``_InconsistentCounts``) is of the sweep
+    itself: its levels or crossings are not resolved at its precision.
     """
-    try:
-        regions = _collect_regions(m, uf, owners, counts, S, touches_axis, unbounded)
-        if max(r.n_ik for r in regions) < 4 and len(cusp_points(m)) > 0:
+    def collect(c):
+        regions = _collect_regions(m, uf, owners, c, S, touches_axis, unbounded)
+        if max(r.n_ik for r in regions) < 4 and kern.has_cusps:
             raise _InconsistentCounts(f"{m} has cusps but no region with four solutions was found")
+        return regions
+
+    try:
+        return collect(counts)
     except _InconsistentCounts:
-        counts = exact_n_ik(m, S[:, 0], S[:, 1])
-        regions = _collect_regions(m, uf, owners, counts, S, touches_axis, unbounded)
-    return regions
+        if kern.exact_count is kern.count:
+            raise
+        return collect(kern.exact_count(S))
+
+
+def _sweep_regions(m: Manipulator, kern, node_levels: list):
+    """The sweep with one arithmetic ``kern``: ``(regions, levels)``.
+
+    Raises ``RuntimeError`` (``_InconsistentCounts`` included) when it fails
+    its own checks.
+    """
+    pieces = kern.pieces
+    lv = [0.0 * pieces[0].za] + [p.za for p in pieces] + [p.zb for p in pieces] + node_levels
+    levels, slab_pieces, mids, band_rho, order = _sweep(m, kern, lv)
+    nsl = len(levels)
+    owners, S, counts = _sample_bands(m, kern, levels, mids, band_rho)
+    uf = UnionFind()
+    for o in owners:
+        uf.find(o)
+    # the unbounded region: top slab band and every last band
+    for s in range(nsl):
+        uf.union((nsl - 1, 0), (s, len(order[s])))
+    etol = kern.level_tol(levels[-1])
+    touches_axis = _join_bands(m, kern, levels, order, uf, etol)
+    regions = _recounted_regions(m, kern, uf, owners, counts, S, touches_axis, (nsl - 1, 0))
+    return regions, np.array([float(v) for v in levels])
 
 
 def workspace_regions(m: Manipulator) -> Regions:
@@ -358,21 +469,20 @@ def workspace_regions(m: Manipulator) -> Regions:
     check_manipulator(m)
     for name in ("d3", "d4", "r2"):
         check_supported(name, getattr(m, name))
-    pieces = monotone_pieces(m)
-    lv = [0.0] + [p.za for p in pieces] + [p.zb for p in pieces]
     nodes = node_points(m)
-    lv += [abs(float(z)) for z in nodes.z]
-    levels, slab_pieces, mids, band_rho, order = _sweep(m, pieces, lv)
-    nsl = len(levels)
-    owners, S, counts = _sample_bands(m, levels, mids, band_rho)
-    uf = UnionFind()
-    for o in owners:
-        uf.find(o)
-    # the unbounded region: top slab band and every last band
-    for s in range(nsl):
-        uf.union((nsl - 1, 0), (s, len(order[s])))
-    etol = LEVEL_TOL * max(1.0, levels[-1])
-    touches_axis = _join_bands(m, pieces, levels, order, uf, etol)
-    regions = _recounted_regions(m, uf, owners, counts, S, touches_axis, (nsl - 1, 0))
+    try:
+        regions, levels = _sweep_regions(m, _FloatKernel(m), [abs(float(z)) for z in nodes.z])
+    except RuntimeError as exc:
+        # the certified route: the same sweep at raised precision, samples counted exactly
+        problem = str(exc)
+        for dps in PRECISE_DPS:
+            kern = _PreciseKernel(m, dps)
+            try:
+                regions, levels = _sweep_regions(m, kern, kern.geo.node_levels())
+                break
+            except RuntimeError as exc2:
+                problem = f"{exc2} (at {dps} digits)"
+        else:
+            raise RuntimeError(problem) from None
     regions.sort(key=lambda r: (r.bounded, r.n_ik, r.sample))  # the outside first
     return Regions(tuple(regions), levels, nodes)

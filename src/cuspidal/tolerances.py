@@ -144,6 +144,25 @@ SWAP_BISECTIONS = 50
 #: they are one point (a cusp, a node or a curve's end) to rounding.
 EVENT_DECIMALS = 12
 EVENT_MERGE_TOL = 1e-9
+#: The certified route of the sweep (:class:`cuspidal.curve_pieces.PrecisePieces`),
+#: taken where the floating-point sweep fails its own checks: the working
+#: precisions tried in turn (decimal digits).  Next to a separating surface, at
+#: normalised distance ``eps``, the regions that vanish on it are about
+#: ``eps^(3/2)`` wide (a swallowtail at ``disc_S``), so ``eps = 1e-18`` needs
+#: about 27 digits; 40 then 80 leave room, and a point that even 80 digits do not
+#: resolve is reported degenerate (with its sides) by :func:`cuspidal.classify`.
+PRECISE_DPS = (40, 80)
+#: At ``dps`` digits, breakpoints, levels and crossings are resolved to
+#: ``10^(PRECISE_GUARD_DIGITS - dps)`` (relative): the digits kept in reserve
+#: for the cancellation in ``|z| = |A sin theta2|`` and ``rho``.
+PRECISE_GUARD_DIGITS = 6
+#: ``rho`` values on one event line closer than ``10^(-dps / 2)`` (relative) are
+#: one point at ``dps`` digits (the square root of the resolution: two pieces
+#: meeting at a node at a near tangency).
+PRECISE_MERGE_DIGITS_FRACTION = 0.5
+#: Cap of the bracketed (Illinois) iterations of a crossing: each gains at
+#: least a bisection step, and they converge superlinearly in about ten.
+PRECISE_MAX_ITERATIONS = 400
 #: The heights ``z`` used to weigh a band's width when choosing a region's
 #: sample point are capped at this (the top slab is unbounded).
 SAMPLE_HEIGHT_CAP = 1e3
