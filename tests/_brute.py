@@ -212,3 +212,70 @@ def mp_count_cusps(d3, d4, r2, dps: int = 80) -> int:
             if abs(c2) < 1 and A * A * (1 - c2 * c2) > 0:
                 n += 1
         return 2 * n
+
+
+def mp_count_ik(m, rho, z, dps: int = 60) -> int:
+    """Number of IK solutions at the section point ``(rho, z)``, by mpmath.
+
+    From the forward kinematics alone, not the library's quartic: with ``A =
+    d3 + d4 cos theta3``, ``B = r2 + d4 sin theta3``, ``z = -A sin theta2`` and
+    ``rho^2 = (1 + A cos theta2)^2 + B^2`` give ``2 A cos theta2 = rho^2 + z^2
+    - 1 - A^2 - B^2``, and squaring, ``g = (rho^2 + z^2 - 1 - A^2 - B^2)^2 -
+    4 (A^2 - z^2) = 0``: one solution per distinct root ``theta3``.  In ``t =
+    tan(theta3 / 2)``, ``(1 + t^2)^2 g`` is a quartic; its roots are found by
+    :func:`mpmath.polyroots` at ``dps`` digits from the exact rationals of the
+    float inputs (a double root counts once; ``theta3 = pi`` when the leading
+    coefficient vanishes exactly).
+    """
+    from fractions import Fraction
+
+    import mpmath as mp
+
+    with mp.workdps(dps):
+        d3, d4, r2, rho, z = (mp.mpf(Fraction(float(v)).numerator) / Fraction(float(v)).denominator
+                              for v in (m.d3, m.d4, m.r2, rho, z))
+
+        def mul(p, q):
+            out = [mp.mpf(0)] * (len(p) + len(q) - 1)
+            for i, a in enumerate(p):
+                for j, b in enumerate(q):
+                    out[i + j] += a * b
+            return out
+
+        def add(*ps):
+            n = max(len(p) for p in ps)
+            out = [mp.mpf(0)] * n
+            for p in ps:
+                for i, a in enumerate(p):
+                    out[i] += a
+            return out
+
+        def scale(p, c):
+            return [c * a for a in p]
+
+        # polynomials in t, lowest power first; w = 1 + t^2
+        w = [mp.mpf(1), mp.mpf(0), mp.mpf(1)]
+        Aw = add(scale(w, d3), scale([1, 0, -1], d4))          # A w
+        Bw = add(scale(w, r2), [0, 2 * d4])                     # B w
+        K = rho * rho + z * z - 1
+        # (K w^2 - (A w)^2 - (B w)^2)^2 - 4 w^2 ((A w)^2 - z^2 w^2) = w^4 g
+        inner = add(scale(mul(w, w), K), scale(mul(Aw, Aw), -1), scale(mul(Bw, Bw), -1))
+        poly = add(mul(inner, inner), scale(mul(mul(w, w), add(mul(Aw, Aw), scale(mul(w, w), -z * z))), -4))
+        # w^4 g has degree 8 and the factor w^2 (deg 4 after division): divide by w^2
+        q = list(poly)
+        for _ in range(2):  # synthetic division by 1 + t^2, highest power first
+            hi = q[::-1]
+            out = []
+            for k in range(len(hi) - 2):
+                c = hi[k]
+                out.append(c)
+                hi[k + 2] -= c
+            q = out[::-1]
+        coeffs = q[::-1]
+        while coeffs and abs(coeffs[0]) == 0:
+            coeffs = coeffs[1:]
+        n_inf = 1 if len(coeffs) < 5 else 0
+        roots = mp.polyroots(coeffs, maxsteps=800, extraprec=4 * dps) if len(coeffs) > 1 else []
+        real = sorted(mp.re(r) for r in roots if abs(mp.im(r)) <= mp.mpf(10) ** (-dps // 2) * (1 + abs(r)))
+        distinct = [t for i, t in enumerate(real) if i == 0 or abs(t - real[i - 1]) > mp.mpf(10) ** (-dps // 2) * (1 + abs(t))]
+        return len(distinct) + n_inf

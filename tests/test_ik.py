@@ -133,3 +133,28 @@ def test_section_ik_agrees_with_ik():
         assert len(got) == len(want)
         if len(got):
             assert_allclose(m.fk(got), np.tile([rho[k], 0.0, z[k]], (len(got), 1)), atol=1e-9)
+
+
+@pytest.mark.parametrize("delta", [1e-5, 1e-7, 1e-8, 1e-9, 1e-10, 1e-12])
+def test_near_the_singular_curves_ik_and_n_ik_agree_with_an_mpmath_count(delta):
+    """Section points reached by a configuration ``delta`` (in theta3) off an F2
+    curve have two solutions about ``2 delta`` apart (or none, by rounding, when
+    the point falls outside the fold): ``ik`` and ``n_ik`` agree with each other
+    and with an independent 60-digit count from the forward kinematics
+    (``tests._brute.mp_count_ik``), and no near-coincident pair is merged."""
+    from cuspidal.singularities import f2_theta3
+
+    from ._brute import mp_count_ik
+
+    rng = np.random.default_rng(int(-np.log10(delta)))
+    for _ in range(25):
+        m = Manipulator(*rng.uniform(0.2, 3.0, 3))
+        t2 = rng.uniform(-np.pi, np.pi)
+        t3 = f2_theta3(m, t2, int(rng.integers(2))) + rng.choice((-1.0, 1.0)) * delta
+        x, y, z = m.fk(np.array([rng.uniform(-np.pi, np.pi), t2, t3]))
+        rho = float(np.hypot(x, y))
+        sols = ik(m, [rho, 0.0, z])
+        want = mp_count_ik(m, rho, z)
+        assert len(sols) == int(n_ik(m, rho, z)) == want, (m, rho, z)
+        if len(sols):
+            assert_allclose(m.fk(sols), np.tile([rho, 0.0, z], (len(sols), 1)), atol=1e-9)

@@ -9,6 +9,7 @@ import numpy as np
 
 from . import surfaces, tolerances
 from .aspects import aspects
+from .curve_pieces import certified_cusp_count
 from .cusps import count_cusps
 from .kinematics import Manipulator
 from .regions import workspace_regions
@@ -404,10 +405,15 @@ def _classify_point(m: Manipulator) -> Classification:
     except RuntimeError as exc:  # the crossings of the singular curves could not be followed
         _unresolved(m, str(exc))
     generic = is_generic(m)
+    on = surfaces_on(m.d3, m.d4, m.r2)
     n_cusps = int(count_cusps(m.d3, m.d4, m.r2))
     try:
         regions = workspace_regions(m)
         problem = None
+        if on or (n_cusps > 0 and regions.n_ik_max < 4):
+            # on a surface, or the float Sturm count contradicts the regions
+            # (within rounding of disc_S): the certified count decides
+            n_cusps = certified_cusp_count(m)
         if n_cusps > 0 and regions.n_ik_max < 4:
             problem = "it has cusps but no region with four solutions was found"
     except RuntimeError as exc:
@@ -416,7 +422,6 @@ def _classify_point(m: Manipulator) -> Classification:
         _unresolved(m, problem)
     n_ik_max = regions.n_ik_max
     homotopy = homotopy_class(singular_curves(m)) if generic and n_ik_max == 4 else None
-    on = surfaces_on(m.d3, m.d4, m.r2)
     degenerate = on[0] if on else None
     if degenerate is None and asp.tangency:
         degenerate = "tangency of singular curves"

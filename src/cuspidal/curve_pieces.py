@@ -25,13 +25,14 @@ from .tolerances import (
     CROSS_BISECTIONS,
     MAX_SWAP_PAIRS,
     PIECE_MIN_LENGTH,
+    PRECISE_DPS,
     PRECISE_GUARD_DIGITS,
     PRECISE_MAX_ITERATIONS,
     SWAP_BISECTIONS,
 )
 
 __all__ = ["Piece", "abs_z", "breakpoints", "monotone_pieces", "level_crossings", "swap_levels",
-           "PrecisePieces"]
+           "PrecisePieces", "certified_cusp_count"]
 
 
 @dataclass(frozen=True)
@@ -359,3 +360,16 @@ class PrecisePieces:
                     break
             out.append((a + b) / 2)
         return out
+
+
+def certified_cusp_count(m: Manipulator, dps: int = PRECISE_DPS[0]) -> int:
+    """The number of cusps of the section, certified: the real roots of the cusp
+    sextic isolated exactly (flint ``arb``, exact rational coefficients) and
+    their admissibility (``|cos theta2| < 1``, ``z^2 > 0``) decided at ``dps``
+    digits; two cusps ``(rho, +-z)`` per root.  A double root (exactly on
+    ``disc_S``) is one root.  Used by :func:`cuspidal.classify` where the
+    floating-point Sturm count of :func:`cuspidal.count_cusps` may be wrong:
+    within rounding of ``disc_S`` (two cusps about to merge, or just merged
+    and gone).
+    """
+    return 2 * len(PrecisePieces(m, dps)._cusp_breaks())

@@ -7,14 +7,16 @@ exactly one configuration when ``A = d3 + d4 cos theta3 != 0``
 theta2, B)``.  A root at ``t = infinity`` (leading coefficient zero) is
 ``theta3 = pi``.
 
-Two rules decide which roots are real.  :func:`n_ik` counts the roots with
-``|Im r| <= REAL_ROOT_TOL (1 + |r|)``; :func:`ik` and :func:`section_ik`
-admit the looser ``IK_CANDIDATE_TOL`` and then keep a candidate only when,
-after Newton polishing, its forward kinematics reaches the point.  Away from
-the critical curves both give the same number of solutions; within about
-``1e-7`` of a critical curve (a near double root) they may not, and there the
-number of solutions is not defined anyway (see
-:data:`cuspidal.tolerances.IK_CANDIDATE_TOL`).
+One rule decides which roots are real, for :func:`n_ik` and :func:`ik`
+alike: the companion eigenvalues, a root ``r`` being real when ``|Im r| <=
+REAL_ROOT_TOL (1 + |r|)``; except near a critical curve, where two roots
+nearly coincide (a complex pair or two real roots within
+:data:`~cuspidal.tolerances.AMBIGUOUS_ROOT_TOL` ``(1 + |r|)^2``: two
+solutions within about ``2e-5`` in ``theta3``) and eigenvalues cannot tell
+which: there the real roots are isolated exactly (:func:`exact_n_ik`).  So
+``len(ik(m, (rho, 0, z))) == n_ik(m, rho, z)`` at every section point, and
+both are the exact count of the point as given; exactly on a critical curve
+(a double root, in rational arithmetic) the double root is one solution.
 """
 from __future__ import annotations
 
@@ -27,9 +29,8 @@ from .numerics import batch_roots, polish_root, wrap
 from .tolerances import (
     BATCH_NEWTON_MAX_STEP,
     COUNT_LEAD_ZERO_TOL,
+    AMBIGUOUS_ROOT_TOL,
     IK_CANDIDATE_TOL,
-    IK_DUPLICATE_TOL,
-    IK_LEAD_ZERO_TOL,
     IK_RESIDUAL_TOL,
     NEWTON_DET_TOL,
     NEWTON_MAX_STEP,
@@ -84,8 +85,13 @@ def count_real_roots(coeffs: np.ndarray, imag_tol: float = REAL_ROOT_TOL) -> np.
 def n_ik(m: Manipulator, rho: ArrayLike, z: ArrayLike) -> np.ndarray:
     """Number of real IK solutions at section points ``(rho, z)``, vectorized.
 
-    Points on a critical curve (a double root) or onto which a singular line
-    maps are not generic; the count returned there is not meaningful.
+    Near a critical curve, where two solutions nearly coincide (within about
+    ``2e-5`` in ``theta3``, :data:`~cuspidal.tolerances.AMBIGUOUS_ROOT_TOL`),
+    the point is counted exactly (:func:`exact_n_ik`): the count is that of
+    the point as given, on whichever side of the curve rounding put it, and
+    agrees with :func:`ik`.  Exactly on a critical curve a double root counts
+    once (so the count may be odd: 1 or 3); at a point onto which a singular
+    line maps, the roots are counted, not the circle of solutions.
     Points beyond the reach of the manipulator (``|p|^2 > (1 + d3 + d4)^2 +
     (r2 + d4)^2``, however large) have 0 solutions.
 
@@ -126,9 +132,57 @@ def n_ik(m: Manipulator, rho: ArrayLike, z: ArrayLike) -> np.ndarray:
     inside = ~_beyond_reach(m, R)
     out = np.zeros(rho.shape, dtype=int)
     if np.any(inside):
-        co = quartic_coefficients(m, R[inside], z[inside] ** 2)
-        out[inside] = count_real_roots(co.reshape(-1, 5))
+        co = quartic_coefficients(m, R[inside], z[inside] ** 2).reshape(-1, 5)
+        counts, _, _, ambiguous = _root_table(co)
+        for j in np.flatnonzero(ambiguous):  # a near double root: counted exactly
+            counts[j] = _exact_count(m, _fmpq(rho[inside].ravel()[j]), _fmpq(z[inside].ravel()[j]))
+        out[inside] = counts
     return out
+
+
+def _root_table(co: np.ndarray):
+    """Roots of many quartics and the rule that says which are real.
+
+    Returns ``(counts, roots, lead0, ambiguous)``: the number of real roots
+    (the rule of :func:`count_real_roots`), the roots (NaN-padded to 4 when
+    the leading coefficient vanishes, ``lead0``: one root ``t = inf``), and
+    whether a quartic has a near double root (a complex pair with ``0 <
+    |Im r| <= AMBIGUOUS_ROOT_TOL (1 + |r|)^2``, or two real roots closer than
+    that: two solutions within about ``2 AMBIGUOUS_ROOT_TOL`` in ``theta3``),
+    which companion eigenvalues cannot resolve.
+    """
+    c = np.asarray(co, dtype=float).reshape(-1, 5)
+    scale = np.max(np.abs(c), axis=-1)
+    lead0 = np.abs(c[:, 0]) <= COUNT_LEAD_ZERO_TOL * scale
+    roots = np.full((len(c), 4), np.nan + 0j)
+    if np.any(~lead0):
+        roots[~lead0] = batch_roots(c[~lead0])
+    if np.any(lead0):
+        roots[lead0, :3] = batch_roots(c[lead0][:, 1:])
+    size = 1.0 + np.abs(roots)
+    with np.errstate(invalid="ignore"):
+        real = np.abs(roots.imag) <= REAL_ROOT_TOL * size
+        # in theta3 = 2 atan t a distance dt is 2 dt / (1 + t^2): hence size^2
+        near = (roots.imag != 0) & (np.abs(roots.imag) <= AMBIGUOUS_ROOT_TOL * size**2)
+        re = np.where(roots.imag == 0, roots.real, np.nan)
+        gap = np.abs(re[:, :, None] - re[:, None, :]) <= AMBIGUOUS_ROOT_TOL * size[:, :, None] ** 2
+    gap &= ~np.eye(4, dtype=bool)
+    ambiguous = np.any(near, axis=1) | np.any(gap, axis=(1, 2))
+    counts = np.sum(real, axis=1) + lead0
+    return counts, roots, lead0, ambiguous
+
+
+def _exact_real_roots(m: Manipulator, p: np.ndarray) -> tuple[list[float], bool]:
+    """The distinct real roots ``t`` of the quartic at the point ``p = (x, y, z)``
+    taken exactly, as floats (certified isolation, as :func:`exact_n_ik`), and
+    whether ``t = inf`` is one."""
+    x, y, z = (_fmpq(v) for v in p)
+    co = _exact_quartic(m, x * x + y * y + z * z, z * z)
+    poly = flint.fmpq_poly(co[::-1]).numer()
+    ts = []
+    if poly.degree() > 0:
+        ts = sorted(float(r.real.mid()) for r, _ in poly.complex_roots() if r.imag == 0)
+    return ts, co[0] == 0
 
 
 def _fmpq(v: float) -> flint.fmpq:
@@ -180,20 +234,23 @@ def exact_n_ik(m: Manipulator, rho: ArrayLike, z: ArrayLike) -> np.ndarray:
 
 def _exact_count(m: Manipulator, rq: flint.fmpq, zq: flint.fmpq) -> int:
     """The number of distinct real roots of the quartic at the rational point ``(rq, zq)``."""
-    d3, d4, r2 = (_fmpq(v) for v in m.params)
-    L = d3 * d3 + d4 * d4 + r2 * r2
-    m3, m4, m5 = 2 * r2 * d3 * d4 * d4, d4 * d4 * (r2 * r2 + 1), d3 * d3 * d4 * d4
-    Z = zq * zq
-    R = rq * rq + Z
-    m0 = -(R - Z) + r2 * r2 + (R + 1 - L) ** 2 / 4
-    m1 = (L - R + 1) * d4 * r2
-    m2 = (L - R - 1) * d4 * d3
-    co = [m5 - m2 + m0, -2 * m3 + 2 * m1, -2 * m5 + 4 * m4 + 2 * m0, 2 * m3 + 2 * m1, m5 + m2 + m0]
+    co = _exact_quartic(m, rq * rq + zq * zq, zq * zq)
     poly = flint.fmpq_poly(co[::-1]).numer()
     n = 1 if co[0] == 0 else 0
     if poly.degree() > 0:
         n += sum(1 for r, _ in poly.complex_roots() if r.imag == 0)
     return n
+
+
+def _exact_quartic(m: Manipulator, R: flint.fmpq, Z: flint.fmpq) -> list:
+    """The coefficients of the quartic (4) at ``R = |p|^2``, ``Z = z^2`` in rational arithmetic."""
+    d3, d4, r2 = (_fmpq(v) for v in m.params)
+    L = d3 * d3 + d4 * d4 + r2 * r2
+    m3, m4, m5 = 2 * r2 * d3 * d4 * d4, d4 * d4 * (r2 * r2 + 1), d3 * d3 * d4 * d4
+    m0 = -(R - Z) + r2 * r2 + (R + 1 - L) ** 2 / 4
+    m1 = (L - R + 1) * d4 * r2
+    m2 = (L - R - 1) * d4 * d3
+    return [m5 - m2 + m0, -2 * m3 + 2 * m1, -2 * m5 + 4 * m4 + 2 * m0, 2 * m3 + 2 * m1, m5 + m2 + m0]
 
 
 def exact_n_ik_rational(m: Manipulator, rho, z) -> np.ndarray:
@@ -250,31 +307,25 @@ def lift_theta2(m: Manipulator, theta3: ArrayLike, R: ArrayLike, z: ArrayLike) -
     return th2, A, B
 
 
-def _theta3_candidates(co: np.ndarray) -> list[float]:
-    """``theta3`` of the (nearly) real roots of one quartic, polished."""
-    scale = np.max(np.abs(co))
-    cands = []
-    if abs(co[0]) <= IK_LEAD_ZERO_TOL * scale:
-        cands.append(np.pi)
-        r = np.roots(co[1:]) if np.any(co[1:] != 0) else np.empty(0)
-    else:
-        r = np.roots(co)
-    for root in r:
-        if abs(root.imag) <= IK_CANDIDATE_TOL * (1.0 + abs(root)):
+def _theta3_candidates(m: Manipulator, co: np.ndarray, p: np.ndarray) -> tuple[list[float], bool]:
+    """``theta3`` of the real roots of one quartic, by the rule of :func:`n_ik`.
+
+    Returns ``(theta3 values, exact)``.  With a near double root (the
+    ambiguity of :func:`_root_table`) the roots are isolated exactly at the
+    point ``(rho, z)`` (``exact`` True: no polishing, which could jump between
+    the two close roots); otherwise the real eigenvalues, polished.  ``co``:
+    the quartic at the point ``p = (x, y, z)``.
+    """
+    _, roots, lead0, ambiguous = _root_table(co)
+    if ambiguous[0]:
+        ts, at_inf = _exact_real_roots(m, p)
+        return [np.pi] * at_inf + [2.0 * np.arctan(t) for t in ts], True
+    cands = [np.pi] if lead0[0] else []
+    for root in roots[0]:
+        if np.isfinite(root) and abs(root.imag) <= REAL_ROOT_TOL * (1.0 + abs(root)):
             t = polish_root(co, root.real, ROOT_POLISH_ITERATIONS, ROOT_POLISH_MAX_STEP)
             cands.append(2.0 * np.arctan(t))
-    return cands
-
-
-def _distinct(sols: np.ndarray) -> np.ndarray:
-    """Sort by ``theta3`` and drop solutions within ``IK_DUPLICATE_TOL`` of a kept one."""
-    sols = sols[np.argsort(sols[:, 2])]
-    keep = [0]
-    for i in range(1, len(sols)):
-        d = np.abs(wrap(sols[i] - sols[keep]))
-        if np.all(np.max(d, axis=1) > IK_DUPLICATE_TOL):
-            keep.append(i)
-    return sols[keep]
+    return cands, False
 
 
 def ik(m: Manipulator, point: ArrayLike) -> np.ndarray:
@@ -293,7 +344,14 @@ def ik(m: Manipulator, point: ArrayLike) -> np.ndarray:
         point outside the workspace (no exception).  For a point on the
         ``z`` axis every ``theta1`` works and ``theta1 = 0`` is returned; for
         a point onto which a whole singular line maps (``A = 0``) every
-        ``theta2`` works and ``theta2 = 0`` is returned.
+        ``theta2`` works and ``theta2 = 0`` is returned.  Near a singular
+        curve two solutions nearly coincide; they are found from roots
+        isolated exactly (not polished, never merged), so the number of
+        solutions at a section point ``(rho, 0, z)`` is ``n_ik(m, rho, z)``;
+        exactly on a singular curve (a double root) it is one solution.  (For
+        ``y != 0`` the count is that of ``(x, y, z)`` itself, which may differ
+        from ``n_ik`` at the rounded ``rho = hypot(x, y)`` when the point is
+        within rounding of a critical curve.)
 
     Raises
     ------
@@ -318,18 +376,22 @@ def ik(m: Manipulator, point: ArrayLike) -> np.ndarray:
     if _beyond_reach(m, R):
         return np.empty((0, 3))
     sols = []
-    for th3 in _theta3_candidates(quartic_coefficients(m, R, Z)):
+    cands, exact = _theta3_candidates(m, quartic_coefficients(m, R, Z), p)
+    for th3 in cands:
         th2, A, B = lift_theta2(m, th3, R, z)
         if abs(A) < SINGULAR_LINE_TOL:
             th2 = 0.0
         u = 1.0 + A * np.cos(th2)
         th1 = np.arctan2(y, x) - np.arctan2(B, u) if (x or y) else 0.0
-        th = _newton(m, np.array([th1, th2, th3]), p)
+        th = np.array([th1, th2, th3])
+        if not exact:  # near a double root Newton could merge the two solutions
+            th = _newton(m, th, p)
         if np.linalg.norm(fk(m, th) - p) <= IK_RESIDUAL_TOL * (1.0 + np.linalg.norm(p)):
             sols.append(wrap(th))
     if not sols:
         return np.empty((0, 3))
-    return _distinct(np.array(sols))
+    sols = np.array(sols)
+    return sols[np.argsort(sols[:, 2], kind="stable")]
 
 
 def _newton(m: Manipulator, th: np.ndarray, p: np.ndarray, iters: int = 3) -> np.ndarray:

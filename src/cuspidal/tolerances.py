@@ -22,19 +22,24 @@ REAL_ROOT_TOL = 1e-9
 #: ``theta3 = pi``) for :func:`cuspidal.n_ik` when below this times the
 #: largest coefficient: the cancellation error of ``m5 - m2 + m0``.
 COUNT_LEAD_ZERO_TOL = 1e-14
-#: :func:`cuspidal.ik` admits a root as a *candidate* when
+#: :func:`cuspidal.ik.section_ik` admits a root as a *candidate* when
 #: ``|Im r| <= IK_CANDIDATE_TOL (1 + |r|)``: looser than
 #: :data:`REAL_ROOT_TOL` because every candidate is then polished and kept
 #: only if its forward kinematics hits the point (:data:`IK_RESIDUAL_TOL`).
-#: Within about ``1e-7`` of a critical curve the two rules can disagree: the
-#: nearly coincident pair of solutions is admitted by ``ik`` and merged
-#: (:data:`IK_DUPLICATE_TOL`) while ``n_ik`` may count it as two real roots
-#: or none; both counts are undefined on the curve itself.
 IK_CANDIDATE_TOL = 1e-6
-#: :func:`cuspidal.ik` takes the root ``t = inf`` when the leading
-#: coefficient is below this times the largest one (a root ``|t| > 1e12``,
-#: ``|theta3 - pi| < 2e-12``, is the same configuration to rounding).
-IK_LEAD_ZERO_TOL = 1e-12
+#: A quartic has a *near double root* when a complex root has ``0 < |Im r| <=
+#: AMBIGUOUS_ROOT_TOL (1 + |r|)^2`` or two real roots are closer than that
+#: (``(1 + |t|)^2``: a distance ``dt`` is ``2 dt / (1 + t^2)`` in ``theta3 = 2
+#: atan t``, so this is about two solutions within ``2e-5`` in ``theta3``).
+#: The companion eigenvalues of a double root are accurate to only about
+#: ``sqrt(eps)`` (errors up to 2e-7 in ``theta3`` were measured for solutions
+#: 1e-9 apart), so they cannot tell two close real roots from a complex pair;
+#: there :func:`cuspidal.n_ik` counts and :func:`cuspidal.ik` solves with the
+#: roots isolated exactly (as :func:`cuspidal.ik.exact_n_ik`), so both agree
+#: with the exact count of the point (a double root, exactly on the curve,
+#: once).  Such points lie within about ``1e-10`` (relative) of a critical
+#: curve: rare, and about 1 ms each.
+AMBIGUOUS_ROOT_TOL = 1e-5
 #: Newton's method on the quartic stops when a step exceeds this times
 #: ``1 + |t|``: a larger step means the root is ill-conditioned (a near
 #: double root) and polishing would jump to its neighbour.
@@ -57,9 +62,6 @@ SINGULAR_LINE_TOL = 1e-12
 #: A configuration solves the IK of ``p`` when ``|fk(theta) - p| <=
 #: IK_RESIDUAL_TOL (1 + |p|)``: about 1e4 roundings of the forward kinematics.
 IK_RESIDUAL_TOL = 1e-9
-#: Two IK solutions closer than this in every joint (radians, wrapped) are
-#: the same solution found from two roots of a near double root.
-IK_DUPLICATE_TOL = 1e-7
 #: ``rcond`` of the least-squares Newton step of :func:`cuspidal.ik`: singular
 #: values below this (relative) are ignored, so a step near a singularity
 #: stays bounded.
