@@ -276,6 +276,7 @@ def mp_count_ik(m, rho, z, dps: int = 60) -> int:
             coeffs = coeffs[1:]
         n_inf = 1 if len(coeffs) < 5 else 0
         roots = mp.polyroots(coeffs, maxsteps=800, extraprec=4 * dps) if len(coeffs) > 1 else []
-        real = sorted(mp.re(r) for r in roots if abs(mp.im(r)) <= mp.mpf(10) ** (-dps // 2) * (1 + abs(r)))
-        distinct = [t for i, t in enumerate(real) if i == 0 or abs(t - real[i - 1]) > mp.mpf(10) ** (-dps // 2) * (1 + abs(t))]
+        tol = mp.mpf(10) ** (-dps // 2)
+        real = sorted(mp.re(r) for r in roots if abs(mp.im(r)) <= tol * (1 + abs(r)))
+        distinct = [t for i, t in enumerate(real) if i == 0 or abs(t - real[i - 1]) > tol * (1 + abs(t))]
         return len(distinct) + n_inf

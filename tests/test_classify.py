@@ -9,7 +9,7 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
 from cuspidal import Manipulator, classify, count_cusps, cusp_points, paths, workspace_regions  # noqa: E402
-from cuspidal.classify import DEGENERACY_TOL, UnresolvedError, degenerate_surface  # noqa: E402
+from cuspidal.classify import DEGENERACY_TOL, degenerate_surface  # noqa: E402
 from cuspidal.plotting import aspect_grid  # noqa: E402
 
 from ._brute import preimage_count, turns_of_critical_curves  # noqa: E402
@@ -158,11 +158,27 @@ def test_lead_s_surface_has_a_cusp_at_theta3_pi():
     assert np.any(np.isclose(np.abs(cp.theta[:, 2]), np.pi))
 
 
-def test_unresolved_near_a_surface_raises_clearly():
-    """1.4e-11 from lead_S (a draw of data/samples.csv the float sweep cannot resolve)."""
-    with pytest.raises(UnresolvedError, match="separating surface") as info:
-        classify((0.03154130985670139, 0.031541276503433614, 0.0010280082373084285))
-    assert info.value.surfaces_on and "lead_S" in info.value.surfaces_on[0]
+@pytest.mark.parametrize("p", [
+    (0.03154130985670139, 0.031541276503433614, 0.0010280082373084285),  # 1.4e-11 from lead_S
+    (0.020274901748662227, 0.002151942303332478, 2.901970183062109),     # 5.6e-8 from lead_S
+    (0.024055844097082984, 0.024041952600548668, 0.024028056704296478),  # 8.7e-10 from disc_S
+])
+def test_formerly_unresolved_draws_are_classified_at_raised_precision(p):
+    """Draws of data/samples.csv that the float sweep could not resolve (regions
+    thinner than the rounding of doubles): the raised-precision sweep classifies
+    them; the cusp count agrees with mpmath and the count of every region whose
+    sample is a double inside it with a 60-digit count from the FK."""
+    from ._brute import mp_count_cusps, mp_count_ik
+
+    m = Manipulator(*p)
+    c = classify(m)
+    assert c.n_cusps == mp_count_cusps(*p) == 4
+    assert c.n_ik_max == 4
+    regions = workspace_regions(m)
+    got = [mp_count_ik(m, *r.sample) for r in regions.regions]
+    # the region with four solutions is too thin for a double sample at 1.4e-11
+    assert sum(g == r.n_ik for g, r in zip(got, regions.regions)) >= len(got) - 1
+    assert sorted(r.n_ik for r in regions.regions) == [0, 0, 2, 4]
 
 
 def test_formerly_unresolved_draw_is_classified_by_exact_counts():

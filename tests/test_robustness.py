@@ -287,7 +287,7 @@ def scan(n_per_surface: int, seed: int = 2026, magnitudes: int = 0):
         q[rng.integers(3)] = 10.0 ** rng.uniform(-12, 12)
         pts.append(tuple(map(float, q)))
     fig = {"tried": 0, "answered": 0, "degenerate": 0, "unresolved": 0, "out_of_range": 0,
-           "wrong_cusps": 0, "degenerate_cusps_differ": 0, "worst_time": 0.0}
+           "wrong_cusps": 0, "degenerate_cusps_differ": 0, "worst_time": 0.0, "worst_point": None}
     failures = []
     for q in pts:
         fig["tried"] += 1
@@ -313,7 +313,9 @@ def scan(n_per_surface: int, seed: int = 2026, magnitudes: int = 0):
                 elif c.sides is not None and mp_count_cusps(*q) not in {x.n_cusps for x in c.sides}:
                     fig["wrong_cusps"] += 1  # the exact count is neither side's
                     failures.append((q, f"cusps {mp_count_cusps(*q)} on neither side"))
-        fig["worst_time"] = max(fig["worst_time"], time.perf_counter() - t0)
+        dt = time.perf_counter() - t0
+        if dt > fig["worst_time"]:
+            fig["worst_time"], fig["worst_point"] = dt, q
     return fig, failures
 
 

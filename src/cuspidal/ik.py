@@ -27,9 +27,9 @@ from numpy.typing import ArrayLike
 from .kinematics import Manipulator, check_manipulator, fk, jacobian, quartic_coefficients
 from .numerics import batch_roots, polish_root, wrap
 from .tolerances import (
+    AMBIGUOUS_ROOT_TOL,
     BATCH_NEWTON_MAX_STEP,
     COUNT_LEAD_ZERO_TOL,
-    AMBIGUOUS_ROOT_TOL,
     IK_CANDIDATE_TOL,
     IK_RESIDUAL_TOL,
     NEWTON_DET_TOL,

@@ -52,6 +52,10 @@ class Region:
         Number of IK solutions in the region.
     sample : tuple of float
         An interior point ``(rho, z)`` with ``z >= 0`` (the widest band found).
+        A region thinner than the spacing of doubles everywhere (next to a
+        separating surface, resolved by the raised-precision route of
+        :func:`workspace_regions`) has no interior double: its sample is an
+        interior point rounded to doubles and may lie just outside it.
     bounded : bool
         False for the unbounded region (outside the workspace).
     symmetric : bool
@@ -178,6 +182,10 @@ class _PreciseKernel:
         return exact_n_ik_rational(self.m, S[:, 0], S[:, 1])
 
     exact_count = count
+
+    def sample_ok(self, rho: float, z: float, n: int) -> bool:
+        """Whether the double point ``(rho, z)`` has ``n`` solutions exactly."""
+        return int(exact_n_ik(self.m, rho, z)) == n
 
 
 def _slabs(m: Manipulator, kern, lv: list):
@@ -346,8 +354,15 @@ class _InconsistentCounts(RuntimeError):
     """Two samples of one region have different IK counts."""
 
 
-def _collect_regions(m, uf: UnionFind, owners, counts, S, touches_axis, unbounded) -> list[Region]:
-    """One :class:`Region` per class of bands, checking the counts agree."""
+def _collect_regions(m, uf: UnionFind, owners, counts, S, touches_axis, unbounded,
+                     sample_ok=None) -> list[Region]:
+    """One :class:`Region` per class of bands, checking the counts agree.
+
+    A region's sample is its widest band's; with ``sample_ok(rho, z, n)`` (the
+    raised-precision route) the widest whose point rounded to doubles still
+    has ``n`` solutions exactly, if any (a region thinner than the spacing of
+    doubles everywhere keeps the rounded widest sample).
+    """
     classes: dict = {}
     for o, c, smp in zip(owners, counts, S):
         root = uf.find(o)
@@ -363,6 +378,11 @@ def _collect_regions(m, uf: UnionFind, owners, counts, S, touches_axis, unbounde
                 "the manipulator is probably on a degenerate surface"
             )
         best = max(members, key=lambda cs: cs[1][2])[1]
+        if sample_ok is not None:  # raised precision: a sample that stays inside as doubles
+            for _, cand in sorted(members, key=lambda cs: -cs[1][2]):
+                if sample_ok(float(cand[0]), float(cand[1]), members[0][0]):
+                    best = cand
+                    break
         regions.append(
             Region(
                 n_ik=members[0][0],
@@ -386,7 +406,8 @@ def _recounted_regions(m, kern, uf: UnionFind, owners, counts, S, touches_axis,
     itself: its levels or crossings are not resolved at its precision.
     """
     def collect(c):
-        regions = _collect_regions(m, uf, owners, c, S, touches_axis, unbounded)
+        regions = _collect_regions(m, uf, owners, c, S, touches_axis, unbounded,
+                                   getattr(kern, "sample_ok", None))
         if max(r.n_ik for r in regions) < 4 and kern.has_cusps:
             raise _InconsistentCounts(f"{m} has cusps but no region with four solutions was found")
         return regions
