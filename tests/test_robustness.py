@@ -53,16 +53,12 @@ def test_count_cusps_names_the_index_of_the_entry_outside():
 @pytest.mark.parametrize("p", [(SUPPORTED_MIN, 1.1, 0.6), (0.8, SUPPORTED_MAX, 0.6),
                                (0.8, 1.1, SUPPORTED_MIN), (SUPPORTED_MAX, 1.1, 0.6),
                                (0.8, SUPPORTED_MIN, 0.6), (0.8, 1.1, SUPPORTED_MAX)])
-def test_ends_of_the_supported_range_answer_or_unresolved(p):
-    """At the ends of the range: an answer whose cusp count is right, or the
-    documented UnresolvedError, in bounded time."""
+def test_ends_of_the_supported_range_answer(p):
+    """At the ends of the range: an answer whose cusp count is right, in bounded time."""
     t0 = time.perf_counter()
     assert int(count_cusps(*p)) == mp_count_cusps(*p)
-    try:
-        c = classify(Manipulator(*p))
-        assert c.n_cusps == mp_count_cusps(*p)
-    except UnresolvedError:
-        pass
+    c = classify(Manipulator(*p))
+    assert c.n_cusps == mp_count_cusps(*p)
     assert time.perf_counter() - t0 < TIME_BOUND
 
 
@@ -184,13 +180,10 @@ ON = [("lead_S", 1.3, 0.5, 0.9, 1.2), ("cusp_on_z0_minus", 2.0, 1.0, 2.5, 3.0),
 def test_on_a_surface_named_with_both_sides(name, d3, r2, lo, hi):
     s = surfaces.surface(name)
     d4 = _on_surface(s, d3, r2, lo, hi)
-    try:
-        c = classify(Manipulator(d3, d4, r2))
-        on, sides = c.surfaces_on, c.sides
-        assert c.degenerate == c.surfaces_on[0]
-    except UnresolvedError as exc:  # the point itself is not resolved: its sides are
-        on, sides = exc.surfaces_on, exc.sides
-        assert "just off the surface: p < 0: " in str(exc)
+    c = classify(Manipulator(d3, d4, r2))  # the point itself is answered, and its sides
+    on, sides = c.surfaces_on, c.sides
+    assert c.degenerate == c.surfaces_on[0]
+    assert c.n_cusps == mp_count_cusps(d3, d4, r2)
     assert s.label in on
     assert sides is not None
     first = surfaces.surface(on[0])
@@ -320,13 +313,15 @@ def scan(n_per_surface: int, seed: int = 2026, magnitudes: int = 0):
 
 
 def test_scan_small():
-    """A small version of the scan (every surface, every distance)."""
+    """A small version of the scan (every surface, every distance): every point
+    in the supported range is answered (the sweep goes to raised precision
+    where doubles cannot resolve it), none unresolved."""
     fig, failures = scan(3, seed=7, magnitudes=20)
     assert fig["tried"] >= 150
     assert fig["wrong_cusps"] == 0, failures
-    assert fig["worst_time"] < TIME_BOUND
-    # the float sweep still fails at some points within ~1e-9 of a surface
-    assert fig["unresolved"] <= 0.1 * fig["tried"], failures
+    assert fig["worst_time"] < TIME_BOUND, fig
+    assert fig["unresolved"] == 0, failures
+    assert fig["answered"] + fig["out_of_range"] == fig["tried"]
 
 
 @pytest.mark.slow
@@ -334,5 +329,6 @@ def test_scan_2000_points():
     fig, failures = scan(40, seed=2026, magnitudes=120)
     assert fig["tried"] >= 2000
     assert fig["wrong_cusps"] == 0, failures
-    assert fig["worst_time"] < TIME_BOUND
-    assert fig["unresolved"] <= 0.05 * fig["tried"], failures
+    assert fig["worst_time"] < TIME_BOUND, fig
+    assert fig["unresolved"] == 0, failures
+    assert fig["answered"] + fig["out_of_range"] == fig["tried"]

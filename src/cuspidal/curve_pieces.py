@@ -186,7 +186,7 @@ class PrecisePieces:
     def arc(self, th2, k: int):
         """``(rho, |z|)`` of branch ``k`` at ``theta2 = th2`` (no trigonometry of ``theta3``)."""
         c = self.ctx
-        c2, s2 = c.cos(th2), c.sin(th2)
+        c2, s2 = c.cos_sin(th2)
         u, v = 1 + self.d3 * c2, self.r2 * c2
         n = c.sqrt(u * u + v * v)
         sg = 1 if k == 0 else -1

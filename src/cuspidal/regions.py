@@ -31,6 +31,7 @@ from .numerics import UnionFind
 from .tolerances import (
     EVENT_DECIMALS,
     EVENT_MERGE_TOL,
+    FLOAT_MAX_SWEEPS,
     LEVEL_TOL,
     MAX_SWEEPS,
     PRECISE_DPS,
@@ -118,6 +119,8 @@ class _FloatKernel:
         self.m = m
         self.pieces = monotone_pieces(m)
         self.has_cusps = len(cusp_points(m)) > 0
+        # more sweeps in doubles are wasted: the raised precision resolves it
+        self.max_sweeps = FLOAT_MAX_SWEEPS
 
     def level_tol(self, zmax) -> float:
         return LEVEL_TOL * max(1.0, zmax)
@@ -156,6 +159,7 @@ class _PreciseKernel:
         self.geo = PrecisePieces(m, dps)
         self.pieces = self.geo.pieces
         self.has_cusps = self.geo.n_cusp_breaks > 0
+        self.max_sweeps = MAX_SWEEPS
         self.ctx = self.geo.ctx
         self.merge_tol = self.ctx.mpf(10) ** (-PRECISE_MERGE_DIGITS_FRACTION * dps)
 
@@ -245,7 +249,7 @@ def _sweep(m: Manipulator, kern, lv: list):
     """:func:`_slabs` on the levels ``lv``, adding the levels of crossings found
     inside a slab (a safety net) until there are none."""
     extra: list[float] = []
-    for _ in range(MAX_SWEEPS):
+    for _ in range(kern.max_sweeps):
         out = _slabs(m, kern, lv + extra)
         swaps = out[-1]
         if not swaps:

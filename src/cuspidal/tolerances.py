@@ -218,6 +218,11 @@ SUPPORTED_MAX = 1e5
 #: range needs at most 2 sweeps and a few dozen pairs; reaching a cap raises
 #: ``RuntimeError`` (reported as unresolved), never a hang.
 MAX_SWEEPS = 8
+#: ... in doubles: a manipulator needing more than this many sweeps has
+#: crossings of pieces that rounding cannot place (next to a surface); the
+#: sweep then goes to raised precision at once (each further float sweep
+#: costs about 0.1 s of bisections).
+FLOAT_MAX_SWEEPS = 3
 MAX_SWAP_PAIRS = 2000
 
 #: Entries of :func:`cuspidal.count_cusps` processed at once (not a tolerance:
