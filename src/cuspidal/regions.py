@@ -7,7 +7,9 @@ grid: the curves are cut into pieces on which ``|z|`` is monotone
 nodes cut the half-plane into slabs in which the pieces keep their order,
 every band between consecutive pieces is sampled once with
 :func:`cuspidal.ik.n_ik`, and the bands of neighbouring slabs are joined (a
-union-find) through the gaps of the level between them.
+union-find) through the gaps of the level between them.  Where doubles
+cannot resolve the sweep (next to a separating surface), it is redone at
+raised precision with exact counts (see :func:`workspace_regions`).
 """
 from __future__ import annotations
 
@@ -479,8 +481,22 @@ def workspace_regions(m: Manipulator) -> Regions:
         SUPPORTED_MAX]`` (:mod:`cuspidal.tolerances`).
     RuntimeError
         If the sweep fails its own consistency checks (two samples of one
-        region with different counts), which happens only very near a
-        separating surface.
+        region with different counts, cusps without a region of four
+        solutions, crossings that cannot be ordered) in doubles and at every
+        precision of :data:`~cuspidal.tolerances.PRECISE_DPS` (a safety net:
+        not seen in the seeded near-surface scans).
+
+    Notes
+    -----
+    Next to a separating surface some regions are thinner than the rounding
+    of doubles (at normalised distance ``eps`` from ``disc_S`` the swallowtail
+    with four solutions is about ``eps^(3/2)`` wide), and the sweep in doubles
+    fails its checks.  It is then redone at 40, then 80 digits
+    (:class:`cuspidal.curve_pieces.PrecisePieces`): the cusps from a certified
+    isolation of the sextic's real roots, the levels of the pieces' ends and
+    of the nodes in closed form, the crossings by a bracketed iteration, and
+    every sample counted exactly (:func:`cuspidal.ik.exact_n_ik_rational`).
+    That route takes about 0.1 to 0.4 s.
 
     Examples
     --------

@@ -204,10 +204,11 @@ TICK_ZERO_TOL = 1e-9
 #: 1e10``, ``r2 <= 3e-13``).  Inside ``[1e-5, 1e5]`` every cusp count was
 #: right and every call returned within the time bound; the range also holds
 #: every point that the cell sweep draws (``2e-5 .. 9e3``).  The region sweep
-#: is exact for ratios of the lengths up to about ``1e3`` (no failure in
-#: ``[1e-2, 1e2]``); at larger ratios it can fail its own consistency checks,
-#: which :func:`cuspidal.classify` reports as ``UnresolvedError``, never as a
-#: wrong count.  The paper's family lives in ``(0, 4]``.
+#: in doubles resolves ratios of the lengths up to about ``1e3`` (no failure
+#: in ``[1e-2, 1e2]``); at larger ratios, as next to a surface, it can fail its
+#: own consistency checks and is then redone at raised precision
+#: (:data:`PRECISE_DPS`); no point of the seeded scans was left unresolved.
+#: The paper's family lives in ``(0, 4]``.
 SUPPORTED_MIN = 1e-5
 SUPPORTED_MAX = 1e5
 
@@ -235,7 +236,8 @@ COUNT_CHUNK = 65536
 #: A manipulator whose normalised distance ``|p| / |grad p|`` to a separating
 #: surface ``p = 0`` of the catalogue (:mod:`cuspidal.surfaces`) is below this
 #: value is reported as degenerate: far below the ``1e-6`` at which the
-#: floating-point region sweep starts to fail, far above the rounding error of
+#: floating-point region sweep starts to fail (and the raised-precision route
+#: of :func:`cuspidal.workspace_regions` takes over), far above the rounding error of
 #: evaluating the polynomials (about ``1e-15`` relative).
 DEGENERACY_TOL = 1e-9
 
