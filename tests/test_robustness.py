@@ -280,11 +280,12 @@ def scan(n_per_surface: int, seed: int = 2026, magnitudes: int = 0):
         q[rng.integers(3)] = 10.0 ** rng.uniform(-12, 12)
         pts.append(tuple(map(float, q)))
     fig = {"tried": 0, "answered": 0, "degenerate": 0, "unresolved": 0, "out_of_range": 0,
-           "wrong_cusps": 0, "degenerate_cusps_differ": 0, "worst_time": 0.0, "worst_point": None}
+           "wrong_cusps": 0, "degenerate_cusps_differ": 0, "worst_time": 0.0, "worst_point": None,
+           "worst_cpu": 0.0}
     failures = []
     for q in pts:
         fig["tried"] += 1
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         try:
             c = classify(Manipulator(*q))
         except UnresolvedError as exc:
@@ -307,6 +308,7 @@ def scan(n_per_surface: int, seed: int = 2026, magnitudes: int = 0):
                     fig["wrong_cusps"] += 1  # the exact count is neither side's
                     failures.append((q, f"cusps {mp_count_cusps(*q)} on neither side"))
         dt = time.perf_counter() - t0
+        fig["worst_cpu"] = max(fig["worst_cpu"], time.process_time() - c0)
         if dt > fig["worst_time"]:
             fig["worst_time"], fig["worst_point"] = dt, q
     return fig, failures

@@ -28,6 +28,7 @@ from .tolerances import (
     PRECISE_DPS,
     PRECISE_GUARD_DIGITS,
     PRECISE_MAX_ITERATIONS,
+    PRECISE_SEED_BRACKET,
     SWAP_BISECTIONS,
 )
 
@@ -296,14 +297,45 @@ class PrecisePieces:
                 out.append(c.sqrt(Z))
         return out
 
-    def crossing(self, p: Piece, level):
-        """``rho`` where piece ``p`` meets ``|z| = level`` (an end if ``level`` is outside)."""
+    def _float_seeds(self, pieces: list[Piece], levels) -> np.ndarray:
+        """``theta2`` where each piece meets its level, in doubles (a vectorized
+        bisection, as :func:`level_crossings`): the start of the refinement."""
+        br = np.array([p.branch for p in pieces])
+        lo = np.array([float(p.a) for p in pieces])
+        hi = np.array([float(p.b) for p in pieces])
+        inc = np.array([p.zb >= p.za for p in pieces])
+        lev = np.array([float(v) for v in levels])
+        for _ in range(CROSS_BISECTIONS):
+            mid = 0.5 * (lo + hi)
+            go_right = (abs_z(self.m, mid, br)[1] < lev) == inc
+            lo = np.where(go_right, mid, lo)
+            hi = np.where(go_right, hi, mid)
+        return 0.5 * (lo + hi)
+
+    def crossing(self, p: Piece, level, seed: float | None = None):
+        """``rho`` where piece ``p`` meets ``|z| = level`` (an end if ``level`` is outside).
+
+        ``seed``: an approximate ``theta2`` (doubles); the iteration starts
+        from a bracket of width ``2 PRECISE_SEED_BRACKET`` around it when the
+        signs confirm it, else from the whole piece.
+        """
         if level <= p.zlo:
             return self.arc(p.a if p.za <= p.zb else p.b, p.branch)[0]
         if level >= p.zhi:
             return self.arc(p.b if p.za <= p.zb else p.a, p.branch)[0]
         a, b = p.a, p.b
         fa, fb = p.za - level, p.zb - level
+        if seed is not None:
+            h = PRECISE_SEED_BRACKET * (1 + abs(seed))
+            sa, sb = max(a, self.ctx.mpf(seed) - h), min(b, self.ctx.mpf(seed) + h)
+            if sa < sb:
+                ga, gb = self.arc(sa, p.branch)[1] - level, self.arc(sb, p.branch)[1] - level
+                if ga == 0:
+                    return self.arc(sa, p.branch)[0]
+                if gb == 0:
+                    return self.arc(sb, p.branch)[0]
+                if (ga > 0) != (gb > 0):
+                    a, b, fa, fb = sa, sb, ga, gb
         tol = self.eps * (1 + abs(b))
         side = 0
         for _ in range(PRECISE_MAX_ITERATIONS):
@@ -328,7 +360,11 @@ class PrecisePieces:
         return self.arc((a + b) / 2, p.branch)[0]
 
     def crossings(self, pieces: list[Piece], levels) -> list:
-        return [self.crossing(p, lv) for p, lv in zip(pieces, levels)]
+        """:meth:`crossing` of many pieces, started from their crossings in doubles."""
+        if not pieces:
+            return []
+        seeds = self._float_seeds(pieces, levels)
+        return [self.crossing(p, lv, float(t)) for p, lv, t in zip(pieces, levels, seeds)]
 
     def swap_levels(self, ps: list[Piece], z_a, z_b) -> list:
         """Levels in ``(z_a, z_b)`` where two of the pieces ``ps`` cross (Illinois on

@@ -123,6 +123,7 @@ class _FloatKernel:
         self.has_cusps = len(cusp_points(m)) > 0
         # more sweeps in doubles are wasted: the raised precision resolves it
         self.max_sweeps = FLOAT_MAX_SWEEPS
+        self.fracs = (0.5, 0.02, 0.25, 0.75, 0.98)  # of a slab's height, where orders are compared
 
     def level_tol(self, zmax) -> float:
         return LEVEL_TOL * max(1.0, zmax)
@@ -162,6 +163,9 @@ class _PreciseKernel:
         self.pieces = self.geo.pieces
         self.has_cusps = self.geo.n_cusp_breaks > 0
         self.max_sweeps = MAX_SWEEPS
+        # every node's level is known in closed form: the orders inside a slab
+        # are a safety net, compared near its ends only
+        self.fracs = (0.5, 0.02, 0.98)
         self.ctx = self.geo.ctx
         self.merge_tol = self.ctx.mpf(10) ** (-PRECISE_MERGE_DIGITS_FRACTION * dps)
 
@@ -199,9 +203,8 @@ def _slabs(m: Manipulator, kern, lv: list):
 
     Returns ``levels, slab_pieces, mids, band_rho, order, swaps`` where
     ``swaps`` lists the levels of crossings found inside a slab (pieces whose
-    order differs between a quarter and three quarters of the slab's height):
-    empty when the levels are complete.  The order is compared at 2%, 25%,
-    75% and 98% of the slab's height with the order at its middle.
+    order at a fraction ``kern.fracs`` of the slab's height differs from the
+    order at its middle): empty when the levels are complete.
     """
     pieces = kern.pieces
     lv = sorted(lv)
@@ -214,7 +217,7 @@ def _slabs(m: Manipulator, kern, lv: list):
     levels = np.array(keep, dtype=float if isinstance(kern, _FloatKernel) else object)
     nsl = len(levels)
     slab_pieces: list[list[int]] = []
-    mids, fracs = [], (0.5, 0.02, 0.25, 0.75, 0.98)
+    mids, fracs = [], kern.fracs
     for s in range(nsl):
         lo = levels[s]
         hi = levels[s + 1] if s + 1 < nsl else None

@@ -162,6 +162,11 @@ PRECISE_GUARD_DIGITS = 6
 #: one point at ``dps`` digits (the square root of the resolution: two pieces
 #: meeting at a node at a near tangency).
 PRECISE_MERGE_DIGITS_FRACTION = 0.5
+#: A crossing at raised precision starts from its value in doubles, bracketed
+#: by this (radians, relative to ``1 + |theta2|``: a thousand times the error
+#: of the bisection in doubles); the bracket is kept only when the signs at its
+#: ends confirm it, else the whole piece is the bracket.
+PRECISE_SEED_BRACKET = 1e-13
 #: Cap of the bracketed (Illinois) iterations of a crossing: each gains at
 #: least a bisection step, and they converge superlinearly in about ten.
 PRECISE_MAX_ITERATIONS = 400
@@ -223,7 +228,7 @@ MAX_SWEEPS = 8
 #: crossings of pieces that rounding cannot place (next to a surface); the
 #: sweep then goes to raised precision at once (each further float sweep
 #: costs about 0.1 s of bisections).
-FLOAT_MAX_SWEEPS = 3
+FLOAT_MAX_SWEEPS = 2
 MAX_SWAP_PAIRS = 2000
 
 #: Entries of :func:`cuspidal.count_cusps` processed at once (not a tolerance:
