@@ -80,3 +80,67 @@ def test_abs_z_is_non_negative_and_pieces_are_frozen():
     assert (q.zlo, q.zhi) == (0.2, 0.5)
     with pytest.raises(AttributeError):
         q.a = 2.0  # type: ignore[misc]
+
+
+# --- the raised-precision pieces (the certified route of the sweep) ------------------
+
+@pytest.mark.parametrize("p", CASES)
+def test_precise_pieces_match_the_pieces_in_doubles_away_from_surfaces(p):
+    """Away from the surfaces the pieces at 40 digits are those in doubles, and a
+    crossing at 40 digits is the forward-kinematics point of the float one."""
+    from cuspidal.curve_pieces import PrecisePieces
+
+    m = Manipulator(*p)
+    fl, pr = monotone_pieces(m), PrecisePieces(m, 40).pieces
+    key = lambda q: (q.branch, float(q.a))  # noqa: E731
+    fl, pr = sorted(fl, key=key), sorted(pr, key=key)
+    assert [q.branch for q in fl] == [q.branch for q in pr]
+    assert_allclose([float(q.a) for q in pr], [q.a for q in fl], atol=1e-9)
+    assert_allclose([float(q.zb) for q in pr], [q.zb for q in fl], rtol=1e-9, atol=1e-12)
+    geo = PrecisePieces(m, 40)
+    levels = [0.5 * (q.za + q.zb) for q in fl]
+    want = level_crossings(m, fl, np.array(levels))
+    got = geo.crossings(sorted(geo.pieces, key=key), levels)
+    assert_allclose([float(g) for g in got], want, rtol=1e-9)
+
+
+def test_precise_node_levels_are_the_nodes():
+    from cuspidal.curve_pieces import PrecisePieces
+
+    for p in [(1.3, 2.526746036543099, 0.5), (0.3, 0.5, 0.2), (2.0, 1.5, 1.0)]:
+        m = Manipulator(*p)
+        nz = sorted({abs(float(z)) for z in node_points(m).z})
+        lv = sorted(float(v) for v in PrecisePieces(m, 40).node_levels())
+        # every node's level is one of the closed-form levels (which may hold more)
+        for z in nz:
+            assert min(abs(z - v) for v in lv) < 1e-9 * max(1.0, z)
+
+
+def test_certified_cusp_count_against_mpmath_next_to_disc_s():
+    """Within rounding of disc_S (two cusps merge) the certified count is the
+    80-digit mpmath count, where the float Sturm count may not be."""
+    from cuspidal import surfaces
+    from cuspidal.curve_pieces import certified_cusp_count
+
+    from ._brute import mp_count_cusps
+
+    s = surfaces.surface("disc_S")
+    rng = np.random.default_rng(3)
+    grid = np.geomspace(1e-3, 10.0, 60)
+    done = 0
+    while done < 12:
+        d3, r2 = 10.0 ** rng.uniform(-2, 0.6, 2)
+        signs = [s.exact_sign(d3, g, r2) for g in grid]
+        ks = [k for k in range(59) if signs[k] * signs[k + 1] < 0]
+        if not ks:
+            continue
+        a, b = grid[ks[0]], grid[ks[0] + 1]
+        sa = s.exact_sign(d3, a, r2)
+        for _ in range(200):
+            mid = 0.5 * (a + b)
+            if mid in (a, b):
+                break
+            a, b = (mid, b) if s.exact_sign(d3, mid, r2) == sa else (a, mid)
+        for d4 in (a, b, a * (1 - 1e-12), b * (1 + 1e-12)):
+            assert certified_cusp_count(Manipulator(d3, d4, r2)) == mp_count_cusps(d3, d4, r2)
+        done += 1
