@@ -54,6 +54,53 @@ def _node_z_sign(m: Manipulator, sphere: int) -> int:
         flint.ctx.prec = old
 
 
+def _precise_double_roots(m: Manipulator, tol: float, sphere: int):
+    """:func:`_double_roots` evaluated in ``arb`` at :data:`NODE_Z_PREC_BITS`.
+
+    For a node inside the clamping band of ``Z`` (next to ``z = 0``), where
+    the quartic's coefficients themselves cancel in doubles (a manipulator of
+    size 1e-3 next to ``lead_S``: the leading coefficient is ~1e-29 while its
+    float value is ~1e-17): ``Z``, the node equation and the two double roots
+    from the same formulas with every operation rounded outwards.  Returns
+    ``(Z, t)`` (floats) or None; None also when the ball of ``Z`` is negative.
+    """
+    old = flint.ctx.prec
+    flint.ctx.prec = NODE_Z_PREC_BITS
+    try:
+        d3, d4, r2 = (flint.arb(float(v)) for v in (m.d3, m.d4, m.r2))
+        root = (((d3 - 1) ** 2 + r2**2) * ((d3 + 1) ** 2 + r2**2)).sqrt()
+        R = d4 * d4 + sphere * root
+        L = d3 * d3 + d4 * d4 + r2 * r2
+        m0 = -R + r2 * r2 + (R + 1 - L) ** 2 / 4
+        m1 = (L - R + 1) * d4 * r2
+        m2 = (L - R - 1) * d4 * d3
+        m3, m4, m5 = 2 * r2 * d3 * d4 * d4, d4 * d4 * (r2 * r2 + 1), d3 * d3 * d4 * d4
+        a0, b, dd, e0 = m5 - m2 + m0, -2 * m3 + 2 * m1, 2 * m3 + 2 * m1, m5 + m2 + m0
+        c0 = -2 * m5 + 4 * m4 + 2 * m0
+        den = b * b - dd * dd
+        if 0 in den:
+            return None
+        Z = (a0 * dd * dd - e0 * b * b) / den
+        if Z < 0 or (R - Z) < 0:
+            return None
+        if 0 in Z:
+            Z = flint.arb(0)
+        a, c, e = a0 + Z, c0 + 2 * Z, e0 + Z
+        scale = max(abs(float(v.mid())) for v in (a, b, c, dd, e)) ** 3
+        if abs(float((4 * a * b * c - b**3 - 8 * a * a * dd).mid())) > NODE_EQUATION_TOL * scale:
+            return None
+        if 0 in a or 0 in b:
+            return None
+        p, q = b / (2 * a), dd / b
+        disc = p * p - 4 * q
+        if not disc > tol * max(1.0, float((p * p).mid())):
+            return None
+        sq = disc.sqrt()
+        return float(Z.mid()), np.array([float(((-p + sq) / 2).mid()), float(((-p - sq) / 2).mid())])
+    finally:
+        flint.ctx.prec = old
+
+
 def _double_roots(m: Manipulator, R: float, tol: float, sphere: int):
     """``Z`` and the two double roots ``t`` of a node on the sphere ``R``, or None."""
     co0 = quartic_coefficients(m, R, 0.0)  # a, c, e grow with Z: a0 + Z, c0 + 2Z, e0 + Z
@@ -65,8 +112,12 @@ def _double_roots(m: Manipulator, R: float, tol: float, sphere: int):
     Z = float((a0 * dd * dd - e0 * b * b) / den)
     if Z < -tol * max(1.0, R):
         return None
-    if abs(Z) <= tol * max(1.0, R) and _node_z_sign(m, sphere) < 0:
-        return None  # rounding put a node that does not exist at z = 0
+    if abs(Z) <= tol * max(1.0, R):
+        if _node_z_sign(m, sphere) < 0:
+            return None  # rounding put a node that does not exist at z = 0
+        precise = _precise_double_roots(m, tol, sphere)
+        if precise is not None:  # a node next to z = 0, resolved in arb
+            return precise
     Z = max(Z, 0.0)
     if R - Z <= 0.0:
         return None
