@@ -122,3 +122,21 @@ def test_exactly_on_a_tangency_surface_the_touching_point_is_one_crossing(name, 
     assert not any(s.tangency for s in sides)
     assert sorted(s.n_aspects for s in sides) == [a.n_aspects, a.n_aspects + 1]  # + the lens
     assert a.n_aspects_merged in {s.n_aspects_merged for s in sides}
+
+
+@pytest.mark.parametrize("r2", [1e-5, 2.192201932751283e-05, 1e-4])
+def test_steep_f2_curves_at_small_r2(r2):
+    """At small r2 an F2 curve turns by pi within ~r2 of cos theta2 = -1/d3 (slope
+    ~1/r2), where both F1 lines cross it: the crossings are followed (this raised
+    RuntimeError at r2 = 2.2e-5) and the counts are those at r2 = 0.1, which a
+    sign grid checks (every separating surface has the same sign at both)."""
+    from cuspidal import surfaces
+
+    d3, d4 = 1.4861573707014775, 2.0708543362208953
+    ref = Manipulator(d3, d4, 0.1)
+    for s in surfaces.CATALOGUE:
+        if s.role in surfaces.DEGENERACY_ROLES:
+            assert s.exact_sign(d3, d4, r2) == s.exact_sign(d3, d4, 0.1)
+    a = aspects(Manipulator(d3, d4, r2))
+    assert a.n_aspects == grid_components(ref, n=1200, hole=0.02) == aspects(ref).n_aspects
+    assert a.n_aspects_merged == aspects(ref).n_aspects_merged

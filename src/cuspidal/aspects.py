@@ -182,6 +182,10 @@ def aspects(m: Manipulator) -> Aspects:
         tangency = m.d3 == m.d4
         return Aspects(ncurves, ncurves, cross, samples, tangency)
     c2s = np.unique(np.round(cross[:, 0], CROSSING_DECIMALS))
+    # the curves are compared at an unrounded crossing value: where an F2 curve
+    # is steep (slope ~ 1/r2 near cos theta2 = -1/d3), rounding theta2 to
+    # CROSSING_DECIMALS would move its theta3 by more than PINCH_TOL
+    exact_at = {float(r): float(x) for r, x in zip(np.round(cross[:, 0], CROSSING_DECIMALS), cross[:, 0])}
     tangency = snapped or len(c2s) < len(cross)
     n = len(c2s)
     # interval j = (c2s[j], c2s[j+1]) cyclically
@@ -195,7 +199,7 @@ def aspects(m: Manipulator) -> Aspects:
         jn = (j + 1) % n
         left, right = orders[j], orders[jn]
         # the curves meeting at this crossing, adjacent in the cyclic order
-        v = _curve_values(m, float(c2s[jn]))
+        v = _curve_values(m, exact_at[float(c2s[jn])])
         pinched, rot, touching = _follow_crossing(m, left, right, v)
         tangency |= touching
         for pos in range(ncurves):
