@@ -80,9 +80,12 @@ class Classification:
     are not a class of the paper.  Two conventions follow and are the same
     throughout the book:
 
-    * ``n_cusps`` on ``cusp_on_z0_minus``/``cusp_on_z0_plus`` (a cusp on
-      ``z = 0``) or ``lead_S`` may be either side's count; on ``disc_S`` two
-      cusps merge into one point.  :attr:`sides` gives both.
+    * ``n_cusps`` on a surface is the certified count of the point itself
+      (:func:`cuspidal.curve_pieces.certified_cusp_count`: the sextic's real
+      roots isolated exactly), which for a float point within rounding of
+      ``cusp_on_z0_minus``/``cusp_on_z0_plus`` (a cusp on ``z = 0``) or
+      ``lead_S`` is one side's count; exactly on ``disc_S`` two cusps merge
+      into one point.  :attr:`sides` gives both sides.
     * On ``d4 = d3`` the F1 lines are tangent to F2 and ``n_aspects_merged``
       counts the torus of the point itself (3 for Table 4 (c), ``d3 = d4 =
       0.21``), while the paper prints 4, the count of the side ``d4 > d3``
