@@ -45,8 +45,8 @@ from . import offset_features
 from .ik import section_ik
 from .kinematics import Manipulator, check_manipulator
 from .numerics import TWO_PI, UnionFind, wrap
-from .singularities import crossing_points, f1_theta3, f2_theta3
-from .tolerances import CROSSING_DECIMALS, PINCH_TOL
+from .singularities import crossing_points, f1_theta3, f2_cos_theta2, f2_theta3
+from .tolerances import CROSSING_DECIMALS, PINCH_TOL, TANGENCY_C2_TOL
 from .validation import real_array
 
 __all__ = ["Aspects", "aspects", "aspect_index", "solutions_per_aspect"]
@@ -123,6 +123,31 @@ def _follow_crossing(m: Manipulator, left: list[int], right: list[int], v: np.nd
     raise RuntimeError(f"cannot follow the singular curves of {m} across a crossing")
 
 
+def _crossings(m: Manipulator) -> tuple[np.ndarray, bool]:
+    """The crossing points of the F1 lines with the F2 curves, tangencies snapped.
+
+    As :func:`cuspidal.singularities.crossing_points`, except where an F1
+    line is tangent to an F2 curve to rounding (``||cos theta2| - 1| <=
+    TANGENCY_C2_TOL``, the surfaces ``cusp_on_z0_minus``/``cusp_on_z0_plus``):
+    there the two crossings ``theta2 = +-arccos(c2)`` (or none, when rounding
+    puts ``|c2|`` just above 1) are one touching point at ``theta2 = 0`` or
+    ``pi``.  Returns ``(points, snapped)``.
+    """
+    pts, snapped = [], False
+    for a in f1_theta3(m):
+        c2 = f2_cos_theta2(m, a)
+        if c2 is None or abs(c2) > 1.0 + TANGENCY_C2_TOL:
+            continue
+        if abs(c2) >= 1.0 - TANGENCY_C2_TOL:
+            snapped = True
+            pts.append((0.0 if c2 > 0 else float(wrap(np.pi)), float(wrap(a))))
+            continue
+        t2 = float(np.arccos(c2))
+        for th2 in {t2, -t2}:
+            pts.append((float(wrap(th2)), float(wrap(a))))
+    return np.array(pts, dtype=float).reshape(-1, 2), snapped
+
+
 def aspects(m: Manipulator) -> Aspects:
     """Aspects of ``m`` with both counting conventions (see module doc).
 
@@ -152,7 +177,7 @@ def aspects(m: Manipulator) -> Aspects:
     if m.r3 != 0.0:
         return Aspects(*offset_features.aspect_parts(m))
     ncurves = 2 + len(f1_theta3(m))
-    cross = crossing_points(m)
+    cross, snapped = _crossings(m)
     if len(cross) == 0:
         vals = _curve_values(m, 0.0)
         order = _cyclic_order(vals)
@@ -160,7 +185,11 @@ def aspects(m: Manipulator) -> Aspects:
         tangency = m.d3 == m.d4
         return Aspects(ncurves, ncurves, cross, samples, tangency)
     c2s = np.unique(np.round(cross[:, 0], CROSSING_DECIMALS))
-    tangency = len(c2s) < len(cross)
+    # the curves are compared at an unrounded crossing value: where an F2 curve
+    # is steep (slope ~ 1/r2 near cos theta2 = -1/d3), rounding theta2 to
+    # CROSSING_DECIMALS would move its theta3 by more than PINCH_TOL
+    exact_at = {float(r): float(x) for r, x in zip(np.round(cross[:, 0], CROSSING_DECIMALS), cross[:, 0])}
+    tangency = snapped or len(c2s) < len(cross)
     n = len(c2s)
     # interval j = (c2s[j], c2s[j+1]) cyclically
     mids = [
@@ -173,7 +202,7 @@ def aspects(m: Manipulator) -> Aspects:
         jn = (j + 1) % n
         left, right = orders[j], orders[jn]
         # the curves meeting at this crossing, adjacent in the cyclic order
-        v = _curve_values(m, float(c2s[jn]))
+        v = _curve_values(m, exact_at[float(c2s[jn])])
         pinched, rot, touching = _follow_crossing(m, left, right, v)
         tangency |= touching
         for pos in range(ncurves):

@@ -22,19 +22,24 @@ REAL_ROOT_TOL = 1e-9
 #: ``theta3 = pi``) for :func:`cuspidal.n_ik` when below this times the
 #: largest coefficient: the cancellation error of ``m5 - m2 + m0``.
 COUNT_LEAD_ZERO_TOL = 1e-14
-#: :func:`cuspidal.ik` admits a root as a *candidate* when
+#: :func:`cuspidal.ik.section_ik` admits a root as a *candidate* when
 #: ``|Im r| <= IK_CANDIDATE_TOL (1 + |r|)``: looser than
 #: :data:`REAL_ROOT_TOL` because every candidate is then polished and kept
 #: only if its forward kinematics hits the point (:data:`IK_RESIDUAL_TOL`).
-#: Within about ``1e-7`` of a critical curve the two rules can disagree: the
-#: nearly coincident pair of solutions is admitted by ``ik`` and merged
-#: (:data:`IK_DUPLICATE_TOL`) while ``n_ik`` may count it as two real roots
-#: or none; both counts are undefined on the curve itself.
 IK_CANDIDATE_TOL = 1e-6
-#: :func:`cuspidal.ik` takes the root ``t = inf`` when the leading
-#: coefficient is below this times the largest one (a root ``|t| > 1e12``,
-#: ``|theta3 - pi| < 2e-12``, is the same configuration to rounding).
-IK_LEAD_ZERO_TOL = 1e-12
+#: A quartic has a *near double root* when a complex root has ``0 < |Im r| <=
+#: AMBIGUOUS_ROOT_TOL (1 + |r|)^2`` or two real roots are closer than that
+#: (``(1 + |t|)^2``: a distance ``dt`` is ``2 dt / (1 + t^2)`` in ``theta3 = 2
+#: atan t``, so this is about two solutions within ``2e-5`` in ``theta3``).
+#: The companion eigenvalues of a double root are accurate to only about
+#: ``sqrt(eps)`` (errors up to 2e-7 in ``theta3`` were measured for solutions
+#: 1e-9 apart), so they cannot tell two close real roots from a complex pair;
+#: there :func:`cuspidal.n_ik` counts and :func:`cuspidal.ik` solves with the
+#: roots isolated exactly (as :func:`cuspidal.ik.exact_n_ik`), so both agree
+#: with the exact count of the point (a double root, exactly on the curve,
+#: once).  Such points lie within about ``1e-10`` (relative) of a critical
+#: curve: rare, and about 1 ms each.
+AMBIGUOUS_ROOT_TOL = 1e-5
 #: Newton's method on the quartic stops when a step exceeds this times
 #: ``1 + |t|``: a larger step means the root is ill-conditioned (a near
 #: double root) and polishing would jump to its neighbour.
@@ -57,9 +62,6 @@ SINGULAR_LINE_TOL = 1e-12
 #: A configuration solves the IK of ``p`` when ``|fk(theta) - p| <=
 #: IK_RESIDUAL_TOL (1 + |p|)``: about 1e4 roundings of the forward kinematics.
 IK_RESIDUAL_TOL = 1e-9
-#: Two IK solutions closer than this in every joint (radians, wrapped) are
-#: the same solution found from two roots of a near double root.
-IK_DUPLICATE_TOL = 1e-7
 #: ``rcond`` of the least-squares Newton step of :func:`cuspidal.ik`: singular
 #: values below this (relative) are ignored, so a step near a singularity
 #: stays bounded.
@@ -115,6 +117,16 @@ CROSSING_DECIMALS = 13
 #: Two singular curves meet at a crossing when their ``theta3`` differ by
 #: less than this (radians) there.
 PINCH_TOL = 1e-9
+#: An F1 line is tangent to an F2 curve (:mod:`cuspidal.aspects`; the surfaces
+#: ``cusp_on_z0_minus``/``cusp_on_z0_plus``) when its crossing condition
+#: ``cos theta2 = c2`` has ``||c2| - 1| <= TANGENCY_C2_TOL``: ``c2`` is a ratio
+#: of sines and cosines accurate to a few ulps (~1e-15), and ``arccos`` near
+#: ``+-1`` turns an error of 1e-16 in ``c2`` into 1.5e-8 in ``theta2``, so the
+#: two crossings ``+-arccos(c2)`` (or none) of a tangency to rounding are one
+#: touching point.  ``1e-12`` (1e4 roundings; ``theta2`` within 1.4e-6 of 0 or
+#: ``pi``) is reached only within about 1e-12 of those surfaces, far inside
+#: :data:`DEGENERACY_TOL`, where the manipulator is reported degenerate.
+TANGENCY_C2_TOL = 1e-12
 
 # the offset r3 != 0 (offset, offset_ik)
 #: The root of the fold polynomial at the singular line of the degenerate
@@ -164,6 +176,30 @@ SWAP_BISECTIONS = 50
 #: they are one point (a cusp, a node or a curve's end) to rounding.
 EVENT_DECIMALS = 12
 EVENT_MERGE_TOL = 1e-9
+#: The certified route of the sweep (:class:`cuspidal.curve_pieces.PrecisePieces`),
+#: taken where the floating-point sweep fails its own checks: the working
+#: precisions tried in turn (decimal digits).  Next to a separating surface, at
+#: normalised distance ``eps``, the regions that vanish on it are about
+#: ``eps^(3/2)`` wide (a swallowtail at ``disc_S``), so ``eps = 1e-18`` needs
+#: about 27 digits; 40 then 80 leave room, and a point that even 80 digits do not
+#: resolve is reported degenerate (with its sides) by :func:`cuspidal.classify`.
+PRECISE_DPS = (40, 80)
+#: At ``dps`` digits, breakpoints, levels and crossings are resolved to
+#: ``10^(PRECISE_GUARD_DIGITS - dps)`` (relative): the digits kept in reserve
+#: for the cancellation in ``|z| = |A sin theta2|`` and ``rho``.
+PRECISE_GUARD_DIGITS = 6
+#: ``rho`` values on one event line closer than ``10^(-dps / 2)`` (relative) are
+#: one point at ``dps`` digits (the square root of the resolution: two pieces
+#: meeting at a node at a near tangency).
+PRECISE_MERGE_DIGITS_FRACTION = 0.5
+#: A crossing at raised precision starts from its value in doubles, bracketed
+#: by this (radians, relative to ``1 + |theta2|``: a thousand times the error
+#: of the bisection in doubles); the bracket is kept only when the signs at its
+#: ends confirm it, else the whole piece is the bracket.
+PRECISE_SEED_BRACKET = 1e-13
+#: Cap of the bracketed (Illinois) iterations of a crossing: each gains at
+#: least a bisection step, and they converge superlinearly in about ten.
+PRECISE_MAX_ITERATIONS = 400
 #: The heights ``z`` used to weigh a band's width when choosing a region's
 #: sample point are capped at this (the top slab is unbounded).
 SAMPLE_HEIGHT_CAP = 1e3
@@ -203,10 +239,11 @@ TICK_ZERO_TOL = 1e-9
 #: 1e10``, ``r2 <= 3e-13``).  Inside ``[1e-5, 1e5]`` every cusp count was
 #: right and every call returned within the time bound; the range also holds
 #: every point that the cell sweep draws (``2e-5 .. 9e3``).  The region sweep
-#: is exact for ratios of the lengths up to about ``1e3`` (no failure in
-#: ``[1e-2, 1e2]``); at larger ratios it can fail its own consistency checks,
-#: which :func:`cuspidal.classify` reports as ``UnresolvedError``, never as a
-#: wrong count.  The paper's family lives in ``(0, 4]``.
+#: in doubles resolves ratios of the lengths up to about ``1e3`` (no failure
+#: in ``[1e-2, 1e2]``); at larger ratios, as next to a surface, it can fail its
+#: own consistency checks and is then redone at raised precision
+#: (:data:`PRECISE_DPS`); no point of the seeded scans was left unresolved.
+#: The paper's family lives in ``(0, 4]``.
 SUPPORTED_MIN = 1e-5
 SUPPORTED_MAX = 1e5
 
@@ -217,6 +254,11 @@ SUPPORTED_MAX = 1e5
 #: range needs at most 2 sweeps and a few dozen pairs; reaching a cap raises
 #: ``RuntimeError`` (reported as unresolved), never a hang.
 MAX_SWEEPS = 8
+#: ... in doubles: a manipulator needing more than this many sweeps has
+#: crossings of pieces that rounding cannot place (next to a surface); the
+#: sweep then goes to raised precision at once (each further float sweep
+#: costs about 0.1 s of bisections).
+FLOAT_MAX_SWEEPS = 2
 MAX_SWAP_PAIRS = 2000
 
 #: Entries of :func:`cuspidal.count_cusps` processed at once (not a tolerance:
@@ -229,7 +271,8 @@ COUNT_CHUNK = 65536
 #: A manipulator whose normalised distance ``|p| / |grad p|`` to a separating
 #: surface ``p = 0`` of the catalogue (:mod:`cuspidal.surfaces`) is below this
 #: value is reported as degenerate: far below the ``1e-6`` at which the
-#: floating-point region sweep starts to fail, far above the rounding error of
+#: floating-point region sweep starts to fail (and the raised-precision route
+#: of :func:`cuspidal.workspace_regions` takes over), far above the rounding error of
 #: evaluating the polynomials (about ``1e-15`` relative).
 DEGENERACY_TOL = 1e-9
 #: (offset r3 != 0, :mod:`cuspidal.offset_degeneracy`) Two nodes or two cusps
