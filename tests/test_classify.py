@@ -9,7 +9,7 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
 from cuspidal import Manipulator, classify, count_cusps, cusp_points, paths, workspace_regions  # noqa: E402
-from cuspidal.classify import DEGENERACY_TOL, degenerate_surface  # noqa: E402
+from cuspidal.classify import DEGENERACY_TOL, UnresolvedError, degenerate_surface  # noqa: E402
 from cuspidal.plotting import aspect_grid  # noqa: E402
 
 from ._brute import preimage_count, turns_of_critical_curves  # noqa: E402
