@@ -2,7 +2,7 @@
 
 * ``cuspidal classify --d3 2 --d4 1.5 --r2 1 [--r3 X] [--json]``: classify one
   manipulator (``--r3``: the offset of the paper's future work, default 0);
-* ``cuspidal data {cells,table4,sweep,atlas,split,all} [--workers N]``: recompute
+* ``cuspidal data {cells,table4,sweep,atlas,split,offset,all} [--workers N]``: recompute
   the files of ``data/`` (``make data`` runs ``cuspidal data all``).
 
 Every failure is one line on stderr, never a traceback: exit status 2 for bad
@@ -15,7 +15,7 @@ import json
 import re
 import sys
 
-from . import __version__, atlas, cad, cellsweep, comparison, examples, paths, tables
+from . import __version__, atlas, cad, cellsweep, comparison, examples, offset_atlas, paths, tables
 from .classify import check_offset_supported, classify
 from .kinematics import Manipulator
 from .tolerances import SUPPORTED_MAX, SUPPORTED_MIN
@@ -76,6 +76,7 @@ DATA_TARGETS = {
     "sweep": _write_sweep,
     "atlas": lambda workers, progress: atlas.write_atlas(workers=workers, progress=progress),
     "split": lambda workers, progress: [cellsweep.write_split_cells()],
+    "offset": lambda workers, progress: [offset_atlas.write_types(workers=workers)],
 }
 
 
