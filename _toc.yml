@@ -15,5 +15,5 @@ chapters:
   - file: book/08_your_manipulator
   - file: book/09_after_the_paper
   - file: book/10_relaxing_r3
-  - file: book/10_explorer
+  - file: book/11_explorer
   - file: book/how_to_cite

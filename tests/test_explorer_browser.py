@@ -26,7 +26,7 @@ import pytest
 
 pytestmark = pytest.mark.browser
 
-STEM = "10_explorer"
+STEM = "11_explorer"
 #: The issue's budget: the page interactive within 2 s of opening (on a
 #: machine that is not running other jobs: see :func:`_budget_ms`).
 READY_BUDGET_MS = 2000

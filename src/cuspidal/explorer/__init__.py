@@ -1,4 +1,4 @@
-"""The static data of the book's explorer page (``book/10_explorer.md``).
+"""The static data of the book's explorer page (``book/11_explorer.ipynb``).
 
 Everything the page shows is computed here, once, by the library's public API,
 and written as small deterministic data scripts (:func:`write_data`) under

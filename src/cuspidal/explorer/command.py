@@ -1,4 +1,4 @@
-"""The static data of the book's explorer page (``book/10_explorer.md``).
+"""The static data of the book's explorer page (``book/11_explorer.ipynb``).
 
 The command line of :mod:`cuspidal.explorer` (``python -m cuspidal.explorer``, ``make explorer``).
 """
