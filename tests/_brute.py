@@ -42,7 +42,8 @@ def preimage_count(m, points, n: int = 1500) -> np.ndarray:
             with np.errstate(all="ignore"):
                 u = (v2[:, 0] * v1[:, 1] - v1[:, 0] * v2[:, 1]) / den
                 w = (v0[:, 0] * v2[:, 1] - v2[:, 0] * v0[:, 1]) / den
-            cnt += int(np.sum((u >= 0) & (w >= 0) & (u + w < 1) & (den != 0)))
+                inside = (u >= 0) & (w >= 0) & (u + w < 1) & (den != 0)
+            cnt += int(np.sum(inside))
         out.append(cnt)
     return np.array(out)
 
