@@ -88,8 +88,15 @@ from ._brute import torus_image  # noqa: E402
 OFFSETS = (0.05, 0.3, 1.0, -0.3)
 
 
-@pytest.mark.parametrize("r3", OFFSETS)
-@pytest.mark.parametrize("key", ["fig1", "a", "d", "e", "f", "h"])
+KEYS = ("fig1", "a", "d", "e", "f", "h")
+# every example once in the quick suite, each offset at least once; the whole
+# grid of examples x offsets under the slow marker (run by `make test-slow`)
+QUICK = {(k, OFFSETS[i % len(OFFSETS)]) for i, k in enumerate(KEYS)}
+CASES = [pytest.param(k, r3, marks=() if (k, r3) in QUICK else pytest.mark.slow)
+         for k in KEYS for r3 in OFFSETS]
+
+
+@pytest.mark.parametrize("key,r3", CASES)
 def test_offset_region_counts_agree_with_forward_kinematics(key, r3):
     """Every region's count against the forward-kinematics mesh count at its sample."""
     m = Manipulator(*EXAMPLES[key], r3=r3)
@@ -105,7 +112,9 @@ def _mesh_count_map(m, rr, zz, n=900):
     return preimage_count(m, np.column_stack([rr.ravel(), zz.ravel()]), n=n).reshape(rr.shape)
 
 
-@pytest.mark.parametrize("p", [(2.0, 1.5, 1.0, 0.3), (0.75, 0.85, 0.52, 1.0), (1.11, 1.4, 0.13, 1.0)])
+@pytest.mark.parametrize("p", [(2.0, 1.5, 1.0, 0.3),
+                               pytest.param((0.75, 0.85, 0.52, 1.0), marks=pytest.mark.slow),
+                               pytest.param((1.11, 1.4, 0.13, 1.0), marks=pytest.mark.slow)])
 def test_offset_counts_on_a_grid_are_region_counts(p):
     """Every count the FK mesh sees on a coarse grid of the section is a region's count."""
     m = Manipulator(*p)
