@@ -42,18 +42,17 @@ The nodes are in :mod:`cuspidal.nodes`.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 from numpy.typing import ArrayLike
 
 from .kinematics import Manipulator, check_manipulator, fk
-from .numerics import batch_roots, polish_root, sign_variations, sturm_chain
+from .numerics import batch_roots, sign_variations, sturm_chain
+from .offset_cusps import _count_cusps_flat_r3, _cusp_points_r3
+from .sextic import CuspPoints, _polish_sextic, _section, cusp_admissibility, cusp_sextic
 from .tolerances import (
     COUNT_CHUNK,
     CUSP_LEAD_ZERO_TOL,
     CUSP_REAL_ROOT_TOL,
-    SEXTIC_POLISH_ITERATIONS,
 )
 from .validation import check_supported, positive_array, real_array
 
@@ -64,66 +63,6 @@ __all__ = [
     "CuspPoints",
     "cusp_points",
 ]
-
-
-def cusp_sextic(d3: ArrayLike, d4: ArrayLike, r2: ArrayLike) -> np.ndarray:
-    """Coefficients of ``S(t)``, highest power first, shape ``(..., 7)``.
-
-    Parameters
-    ----------
-    d3, d4, r2 : array_like
-        Broadcastable manipulator parameters.
-    """
-    d3, d4, r2 = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (d3, d4, r2)))
-    r22 = r2 * r2
-    return np.stack(
-        [
-            r2 * (d4 * (r22 + 1.0) - d3),
-            6.0 * d3 * d4 * r22,
-            12.0 * d3 * d3 * d4 * r2 - 3.0 * d3 * r2 - 3.0 * d4 * r2 * r22 - 3.0 * d4 * r2,
-            8.0 * d3**3 * d4 - 12.0 * d3 * d4 * r22 - 8.0 * d3 * d4,
-            -12.0 * d3 * d3 * d4 * r2 - 3.0 * d3 * r2 + 3.0 * d4 * r2 * r22 + 3.0 * d4 * r2,
-            6.0 * d3 * d4 * r22,
-            -r2 * (d3 + d4 * r22 + d4),
-        ],
-        axis=-1,
-    )
-
-
-def _polymul(p: np.ndarray, q: np.ndarray) -> np.ndarray:
-    """Product of batched polynomials (last axis, highest power first)."""
-    n, k = p.shape[-1], q.shape[-1]
-    out = np.zeros(np.broadcast_shapes(p.shape[:-1], q.shape[:-1]) + (n + k - 1,))
-    for i in range(n):
-        out[..., i:i + k] += p[..., i:i + 1] * q
-    return out
-
-
-def cusp_admissibility(d3: ArrayLike, d4: ArrayLike, r2: ArrayLike, r3: ArrayLike = 0.0) -> np.ndarray:
-    """Coefficients of ``H(t)`` (degree 8, highest power first), shape ``(..., 9)``.
-
-    A real root ``t`` of :func:`cusp_sextic` gives two cusps when ``H(t) >
-    0`` (see the module docstring): ``H = a^2 q1 q2 + r3^2 Dt^2 (1 + t^2)^2``
-    with ``a = (d3 - d4) t^2 + d3 + d4``, ``Dt = r2 t^2 + 2 d3 t - r2``,
-    ``q1 = Dt - 2 t`` and ``q2 = Dt + 2 t``.  Its leading coefficient
-    ``r2^2 ((d3 - d4)^2 + r3^2)`` is > 0 when ``r3 != 0``.
-
-    Parameters
-    ----------
-    d3, d4, r2, r3 : array_like
-        Broadcastable manipulator parameters (``r3`` the signed offset).
-    """
-    d3, d4, r2, r3 = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (d3, d4, r2, r3)))
-    zero = np.zeros_like(d3)
-    a = np.stack([d3 - d4, zero, d3 + d4], axis=-1)
-    Dt = np.stack([r2, 2.0 * d3, -r2], axis=-1)
-    q1 = np.stack([r2, 2.0 * (d3 - 1.0), -r2], axis=-1)
-    q2 = np.stack([r2, 2.0 * (d3 + 1.0), -r2], axis=-1)
-    one_t2 = np.stack([zero + 1.0, zero, zero + 1.0], axis=-1)
-    first = _polymul(_polymul(a, a), _polymul(q1, q2))
-    d2 = _polymul(Dt, Dt)
-    second = _polymul(d2, _polymul(one_t2, one_t2))
-    return first + (r3 * r3)[..., None] * second
 
 
 def _cusp_candidates(d3, d4, r2, imag_tol: float = CUSP_REAL_ROOT_TOL):
@@ -155,52 +94,6 @@ def _cusp_candidates(d3, d4, r2, imag_tol: float = CUSP_REAL_ROOT_TOL):
         rho2 = (1.0 + A * c2) ** 2 + B * B
         ok = real & np.isfinite(c2) & (np.abs(c2) < 1.0) & (Z > 0.0) & (rho2 > 0.0)
     return t, th3, c2, A, B, ok
-
-
-def _sextic_roots(d3, d4, r2, imag_tol: float = CUSP_REAL_ROOT_TOL):
-    """Roots ``t`` of the sextic (``inf`` on ``lead_S``) and which are real."""
-    c = cusp_sextic(d3, d4, r2)
-    lead0 = np.abs(c[..., 0]) <= CUSP_LEAD_ZERO_TOL * np.max(np.abs(c), axis=-1)
-    roots = np.empty(c.shape[:-1] + (6,), dtype=complex)
-    if np.any(~lead0):
-        roots[~lead0] = batch_roots(c[~lead0])
-    if np.any(lead0):
-        roots[lead0, :5] = batch_roots(c[lead0][..., 1:])
-        roots[lead0, 5] = np.inf
-    with np.errstate(invalid="ignore"):
-        real = np.abs(roots.imag) <= imag_tol * (1.0 + np.abs(roots))
-    real |= np.isinf(roots.real)
-    return roots.real, real
-
-
-def _offset_singular_data(d3, d4, r2, r3, th3):
-    """``A, B, W, phi, g`` on the singular set at ``theta3`` (offset chart).
-
-    ``cos psi = g = -A s3 / (W D)``, ``theta2 = psi + phi``, ``phi =
-    atan2(r3, A)``; broadcasting ``(...)`` parameters against ``(..., k)``
-    angles.
-    """
-    s3, c3 = np.sin(th3), np.cos(th3)
-    A = d3[..., None] + d4[..., None] * c3
-    B = r2[..., None] + d4[..., None] * s3
-    r3 = r3[..., None]
-    W = np.sqrt(A * A + r3 * r3)
-    D = d3[..., None] * s3 - r2[..., None] * c3
-    with np.errstate(divide="ignore", invalid="ignore"):
-        g = -A * s3 / (W * D)
-    return A, B, W, np.arctan2(r3, A), g
-
-
-def _cusp_candidates_r3(d3, d4, r2, r3, imag_tol: float = CUSP_REAL_ROOT_TOL):
-    """Real roots of ``S`` with their offset-chart data and admissibility."""
-    d3, d4, r2, r3 = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (d3, d4, r2, r3)))
-    t, real = _sextic_roots(d3, d4, r2, imag_tol)
-    th3 = 2.0 * np.arctan(t)
-    A, B, W, phi, g = _offset_singular_data(d3, d4, r2, r3, th3)
-    with np.errstate(invalid="ignore", over="ignore"):  # g = inf: not admissible
-        rho2 = (1.0 + W * g) ** 2 + B * B
-        ok = real & np.isfinite(g) & (np.abs(g) < 1.0) & (rho2 > 0.0)
-    return t, th3, g, phi, ok
 
 
 def _admissible_bounds(d3, d4, r2):
@@ -305,39 +198,6 @@ def count_cusps(d3: ArrayLike, d4: ArrayLike, r2: ArrayLike, r3: ArrayLike = 0.0
     return out.reshape(shape)
 
 
-def _count_cusps_flat_r3(d3: np.ndarray, d4: np.ndarray, r2: np.ndarray,
-                         r3: np.ndarray) -> np.ndarray:
-    """:func:`count_cusps` on validated 1-d arrays with ``r3 != 0``."""
-    with np.errstate(all="ignore"):  # ill-conditioned rows are redone below
-        chain, ok = sturm_chain(cusp_sextic(d3, d4, r2))
-    h = cusp_admissibility(d3, d4, r2, r3)
-    h = h / np.max(np.abs(h), axis=-1, keepdims=True)
-    # the leading coefficient r2^2 ((d3 - d4)^2 + r3^2) can underflow (d3 = d4
-    # and a tiny r3): H has a root near t = inf; such rows are redone below
-    tiny = np.abs(h[:, 0]) <= CUSP_LEAD_ZERO_TOL
-    h[tiny, 0] = 1.0
-    roots = batch_roots(h)
-    real = np.abs(roots.imag) <= CUSP_REAL_ROOT_TOL * (1.0 + np.abs(roots))
-    b = np.sort(np.where(real, roots.real, np.inf), axis=-1)  # real roots first, padded
-    nreal = real.sum(axis=-1)
-    inf = np.full((len(d3), 1), np.inf)
-    ends = np.concatenate([-inf, b, inf], axis=-1)  # e_0 = -inf, the roots, +inf padding
-    with np.errstate(all="ignore"):
-        v = [sign_variations(chain, ends[:, j]) for j in range(10)]
-    # H > 0 on (-inf, e_1] (even degree, leading coefficient > 0) and its sign
-    # alternates at each real root: the admissible intervals are
-    # (e_j, e_{j+1}] for even j; past the last root both ends are +inf (no
-    # roots counted).  An odd number of real roots found (a near-double pair
-    # split by the tolerance) is redone below.
-    n = sum(v[j] - v[j + 1] for j in range(0, 9, 2))
-    out = 2 * n
-    bad = ~ok | (nreal % 2 == 1) | tiny
-    if np.any(bad):
-        *_, adm = _cusp_candidates_r3(d3[bad], d4[bad], r2[bad], r3[bad])
-        out[bad] = 2 * adm.sum(axis=-1)
-    return out
-
-
 def _count_cusps_flat(d3: np.ndarray, d4: np.ndarray, r2: np.ndarray) -> np.ndarray:
     """:func:`count_cusps` on validated 1-d arrays of one chunk."""
     with np.errstate(all="ignore"):  # ill-conditioned rows are redone below
@@ -355,45 +215,6 @@ def _count_cusps_flat(d3: np.ndarray, d4: np.ndarray, r2: np.ndarray) -> np.ndar
         *_, adm = _cusp_candidates(d3[~ok], d4[~ok], r2[~ok])
         out[~ok] = 2 * adm.sum(axis=-1)
     return out
-
-
-@dataclass(frozen=True)
-class CuspPoints:
-    """Cusp (or node) points of the section with their configurations.
-
-    Attributes
-    ----------
-    points : ndarray, shape (n, 2)
-        ``(rho, z)`` in the half-plane section, sorted by ``z`` then ``rho``.
-    theta : ndarray, shape (n, 3) or (n, 2, 3)
-        A joint configuration (``theta1 = 0``) reaching each point on the
-        singular curve: one per cusp; for nodes, one per branch.
-    """
-
-    points: np.ndarray
-    theta: np.ndarray
-
-    def __len__(self) -> int:
-        return len(self.points)
-
-    @property
-    def rho(self) -> np.ndarray:
-        return self.points[:, 0]
-
-    @property
-    def z(self) -> np.ndarray:
-        return self.points[:, 1]
-
-
-def _section(points3: np.ndarray) -> np.ndarray:
-    return np.column_stack([np.hypot(points3[:, 0], points3[:, 1]), points3[:, 2]])
-
-
-def _polish_sextic(m: Manipulator, t: float) -> float:
-    if not np.isfinite(t):  # the root t = inf (theta3 = pi) on lead_S
-        return float(t)
-    t = polish_root(cusp_sextic(m.d3, m.d4, m.r2), t, SEXTIC_POLISH_ITERATIONS)
-    return float(t)
 
 
 def cusp_points(m: Manipulator) -> CuspPoints:
@@ -445,19 +266,3 @@ def cusp_points(m: Manipulator) -> CuspPoints:
     return CuspPoints(pts[order], theta[order])
 
 
-def _cusp_points_r3(m: Manipulator) -> CuspPoints:
-    """:func:`cusp_points` for ``r3 != 0``."""
-    t, th3, g, phi, ok = _cusp_candidates_r3(m.d3, m.d4, m.r2, m.r3)
-    thetas = []
-    d3, d4, r2, r3 = (np.array([v]) for v in m.params4)
-    for ti in t[ok]:
-        ti = _polish_sextic(m, ti)
-        th3i = 2.0 * np.arctan(ti)
-        _, _, _, phi_i, g_i = _offset_singular_data(d3, d4, r2, r3, np.array([th3i]))
-        psi = float(np.arccos(np.clip(g_i.item(), -1.0, 1.0)))
-        for sgn in (1.0, -1.0):
-            thetas.append((0.0, phi_i.item() + sgn * psi, th3i))
-    theta = np.array(thetas, dtype=float).reshape(-1, 3)
-    pts = _section(fk(m, theta)) if len(theta) else np.empty((0, 2))
-    order = np.lexsort((pts[:, 0], pts[:, 1])) if len(pts) else np.empty(0, int)
-    return CuspPoints(pts[order], theta[order])
