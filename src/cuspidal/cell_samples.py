@@ -97,7 +97,7 @@ def draw_samples(cell: cad.Cell, n: int, rng: np.random.Generator,
     ``(d3, r2)`` (:func:`cell_fibres`), each a relative ``margin`` away from
     the ends.  A stack whose number of sections differs from the sample
     point's (floating-point roots merging near the octant's faces) is drawn
-    again.  Membership is checked exactly afterwards (see :func:`cuspidal.cellsweep.sweep`).
+    again.  Membership is checked exactly afterwards (see :func:`~cuspidal.cellsweep.sweep`).
     """
     _, lev2, lev3 = _stacks()
     n2 = len(_float_roots(lev2, cell.d3))

@@ -15,7 +15,7 @@ class UnresolvedError(RuntimeError):
     """The regions of a manipulator's workspace could not be resolved.
 
     An internal safety net, not an expected outcome: raised by
-    :func:`classify` only when the sweep of the section fails its own
+    :func:`~cuspidal.classify.classify` only when the sweep of the section fails its own
     consistency checks (two samples of one region with different numbers of
     solutions, or cusps without a region of four solutions) in doubles *and*
     at every raised precision of :data:`cuspidal.tolerances.PRECISE_DPS`.  No
@@ -27,7 +27,7 @@ class UnresolvedError(RuntimeError):
     Attributes
     ----------
     surfaces_on : tuple of str
-        The surfaces within :data:`DEGENERACY_TOL` of the manipulator (as in
+        The surfaces within :data:`~cuspidal.degeneracy.DEGENERACY_TOL` of the manipulator (as in
         :attr:`Classification.surfaces_on`); empty if none.
     sides : tuple of two Classification, or None
         For a manipulator on a surface, the classifications just off it on
@@ -93,18 +93,18 @@ class Classification:
         ``n_cusps > 0`` (the characterisation of the paper's reference [9]).
     degenerate : str or None
         The separating surface the manipulator lies on (within
-        :data:`DEGENERACY_TOL`; the first of :attr:`surfaces_on`), or
+        :data:`~cuspidal.degeneracy.DEGENERACY_TOL`; the first of :attr:`surfaces_on`), or
         ``'tangency of singular curves'``, or None.
     surfaces_on : tuple of str
         The labels of *every* separating surface of the catalogue within
-        :data:`DEGENERACY_TOL` (empty for a non-degenerate manipulator; a
+        :data:`~cuspidal.degeneracy.DEGENERACY_TOL` (empty for a non-degenerate manipulator; a
         point where surfaces meet is on several).
     sides : tuple of two Classification, or None
         For a manipulator on a surface (``surfaces_on`` not empty): the
         classifications of the manipulators just off the first surface on
         each side, ``(p < 0 side, p > 0 side)``, at a distance along its
         normal where both are non-degenerate, with the side of every
-        surface certified by exact rational signs (:func:`side_points`).
+        surface certified by exact rational signs (:func:`~cuspidal.degeneracy.side_points`).
         None when not on a surface, or when no such pair was found (then
         :attr:`sides_note` says why).
     sides_note : str or None

@@ -50,7 +50,7 @@ def _cusp_candidates_r3(d3, d4, r2, r3, imag_tol: float = CUSP_REAL_ROOT_TOL):
 
 def _count_cusps_flat_r3(d3: np.ndarray, d4: np.ndarray, r2: np.ndarray,
                          r3: np.ndarray) -> np.ndarray:
-    """:func:`count_cusps` on validated 1-d arrays with ``r3 != 0``."""
+    """:func:`~cuspidal.cusps.count_cusps` on validated 1-d arrays with ``r3 != 0``."""
     with np.errstate(all="ignore"):  # ill-conditioned rows are redone below
         chain, ok = sturm_chain(cusp_sextic(d3, d4, r2))
     h = cusp_admissibility(d3, d4, r2, r3)
@@ -82,7 +82,7 @@ def _count_cusps_flat_r3(d3: np.ndarray, d4: np.ndarray, r2: np.ndarray,
 
 
 def _cusp_points_r3(m: Manipulator) -> CuspPoints:
-    """:func:`cusp_points` for ``r3 != 0``."""
+    """:func:`~cuspidal.cusps.cusp_points` for ``r3 != 0``."""
     t, th3, g, phi, ok = _cusp_candidates_r3(m.d3, m.d4, m.r2, m.r3)
     thetas = []
     d3, d4, r2, r3 = (np.array([v]) for v in m.params4)

@@ -34,7 +34,7 @@ class Region:
         An interior point ``(rho, z)`` with ``z >= 0`` (the widest band found).
         A region thinner than the spacing of doubles everywhere (next to a
         separating surface, resolved by the raised-precision route of
-        :func:`workspace_regions`) has no interior double: its sample is an
+        :func:`~cuspidal.regions.workspace_regions`) has no interior double: its sample is an
         interior point rounded to doubles and may lie just outside it.
     bounded : bool
         False for the unbounded region (outside the workspace).

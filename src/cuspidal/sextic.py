@@ -60,7 +60,7 @@ def cusp_admissibility(d3: ArrayLike, d4: ArrayLike, r2: ArrayLike, r3: ArrayLik
     """Coefficients of ``H(t)`` (degree 8, highest power first), shape ``(..., 9)``.
 
     A real root ``t`` of :func:`cusp_sextic` gives two cusps when ``H(t) >
-    0`` (see the module docstring): ``H = a^2 q1 q2 + r3^2 Dt^2 (1 + t^2)^2``
+    0`` (see the module docstring of :mod:`cuspidal.cusps`): ``H = a^2 q1 q2 + r3^2 Dt^2 (1 + t^2)^2``
     with ``a = (d3 - d4) t^2 + d3 + d4``, ``Dt = r2 t^2 + 2 d3 t - r2``,
     ``q1 = Dt - 2 t`` and ``q2 = Dt + 2 t``.  Its leading coefficient
     ``r2^2 ((d3 - d4)^2 + r3^2)`` is > 0 when ``r3 != 0``.
