@@ -273,7 +273,11 @@ def mp_count_ik(m, rho, z, dps: int = 60) -> int:
     d3 + d4 cos theta3``, ``B = r2 + d4 sin theta3``, ``z = -A sin theta2`` and
     ``rho^2 = (1 + A cos theta2)^2 + B^2`` give ``2 A cos theta2 = rho^2 + z^2
     - 1 - A^2 - B^2``, and squaring, ``g = (rho^2 + z^2 - 1 - A^2 - B^2)^2 -
-    4 (A^2 - z^2) = 0``: one solution per distinct root ``theta3``.  In ``t =
+    4 (A^2 - z^2) = 0``: one solution per distinct root ``theta3``.  With an
+    offset ``r3`` (``x = 1 + K``, ``K = A c2 + r3 s2``, ``z = -A s2 + r3 c2``,
+    so ``K^2 + z^2 = A^2 + r3^2 =: W^2`` and ``rho^2 + z^2 = 1 + 2 K + W^2 +
+    B^2``) the same with ``A^2`` replaced by ``W^2``, and ``(K, z)`` fixes
+    ``theta2`` (``W > 0``).  In ``t =
     tan(theta3 / 2)``, ``(1 + t^2)^2 g`` is a quartic; its roots are found by
     :func:`mpmath.polyroots` at ``dps`` digits from the exact rationals of the
     float inputs (a double root counts once; ``theta3 = pi`` when the leading
@@ -284,8 +288,8 @@ def mp_count_ik(m, rho, z, dps: int = 60) -> int:
     import mpmath as mp
 
     with mp.workdps(dps):
-        d3, d4, r2, rho, z = (mp.mpf(Fraction(float(v)).numerator) / Fraction(float(v)).denominator
-                              for v in (m.d3, m.d4, m.r2, rho, z))
+        d3, d4, r2, r3, rho, z = (mp.mpf(Fraction(float(v)).numerator) / Fraction(float(v)).denominator
+                                  for v in (m.d3, m.d4, m.r2, getattr(m, "r3", 0.0), rho, z))
 
         def mul(p, q):
             out = [mp.mpf(0)] * (len(p) + len(q) - 1)
@@ -308,11 +312,12 @@ def mp_count_ik(m, rho, z, dps: int = 60) -> int:
         # polynomials in t, lowest power first; w = 1 + t^2
         w = [mp.mpf(1), mp.mpf(0), mp.mpf(1)]
         Aw = add(scale(w, d3), scale([1, 0, -1], d4))          # A w
+        W2w2 = add(mul(Aw, Aw), scale(mul(w, w), r3 * r3))     # (W w)^2 = (A w)^2 + r3^2 w^2
         Bw = add(scale(w, r2), [0, 2 * d4])                     # B w
         K = rho * rho + z * z - 1
-        # (K w^2 - (A w)^2 - (B w)^2)^2 - 4 w^2 ((A w)^2 - z^2 w^2) = w^4 g
-        inner = add(scale(mul(w, w), K), scale(mul(Aw, Aw), -1), scale(mul(Bw, Bw), -1))
-        poly = add(mul(inner, inner), scale(mul(mul(w, w), add(mul(Aw, Aw), scale(mul(w, w), -z * z))), -4))
+        # (K w^2 - (W w)^2 - (B w)^2)^2 - 4 w^2 ((W w)^2 - z^2 w^2) = w^4 g
+        inner = add(scale(mul(w, w), K), scale(W2w2, -1), scale(mul(Bw, Bw), -1))
+        poly = add(mul(inner, inner), scale(mul(mul(w, w), add(W2w2, scale(mul(w, w), -z * z))), -4))
         # w^4 g has degree 8 and the factor w^2 (deg 4 after division): divide by w^2
         q = list(poly)
         for _ in range(2):  # synthetic division by 1 + t^2, highest power first

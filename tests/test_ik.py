@@ -279,3 +279,59 @@ def test_near_the_singular_curves_ik_and_n_ik_agree_with_an_mpmath_count(delta):
         assert len(sols) == int(n_ik(m, rho, z)) == want, (m, rho, z)
         if len(sols):
             assert_allclose(m.fk(sols), np.tile([rho, 0.0, z], (len(sols), 1)), atol=1e-9)
+
+
+def _offset_singular_configuration(m, rng):
+    """A configuration ``(theta2, theta3)`` on the singular set of ``m`` (``r3 != 0``),
+    solved here from ``det J = d4 [A s3 + (A c2 + r3 s2) D] = 0`` (``D = d3 s3 -
+    r2 c3``): ``W cos(theta2 - phi) = -A s3 / D`` with ``W = hypot(A, r3)``,
+    ``phi = atan2(r3, A)``, at a ``theta3`` drawn where it has a solution."""
+    while True:
+        t3 = rng.uniform(-np.pi, np.pi)
+        A, D = m.d3 + m.d4 * math.cos(t3), m.d3 * math.sin(t3) - m.r2 * math.cos(t3)
+        W = math.hypot(A, m.r3)
+        g = -A * math.sin(t3) / (W * D)
+        if abs(g) < 1 - 1e-3:
+            return math.atan2(m.r3, A) + rng.choice((-1.0, 1.0)) * math.acos(g), t3
+
+
+@pytest.mark.parametrize("delta", [1e-6, 1e-7, 1e-8, 1e-9, 1e-10])
+def test_near_the_singular_curves_with_r3_ik_and_n_ik_agree_with_an_mpmath_count(delta):
+    """With ``r3 != 0``: section points reached by a configuration ``delta`` (in
+    theta3) off the singular set have two nearly coincident solutions (or none
+    of the pair, on the other side of the fold); ``ik``, ``n_ik`` and
+    ``section_ik`` agree with each other and with the 60-digit count from the
+    forward kinematics (``tests._brute.mp_count_ik`` with r3), and no pair is
+    merged."""
+    from ._brute import mp_count_ik
+
+    rng = np.random.default_rng(100 + int(-np.log10(delta)))
+    for _ in range(25):
+        m = Manipulator(*rng.uniform(0.2, 3.0, 3), r3=rng.choice((-1.0, 1.0)) * rng.uniform(0.02, 1.5))
+        t2, t3 = _offset_singular_configuration(m, rng)
+        assert abs(m.det_jacobian(t2, t3)) < 1e-9
+        t3 += rng.choice((-1.0, 1.0)) * delta
+        x, y, z = m.fk(np.array([rng.uniform(-np.pi, np.pi), t2, t3]))
+        rho = float(np.hypot(x, y))
+        sols = ik(m, [rho, 0.0, z])
+        want = mp_count_ik(m, rho, z)
+        assert len(sols) == int(n_ik(m, rho, z)) == want, (m, rho, z)
+        sec = section_ik(m, rho, z)[0]
+        assert int(np.sum(np.all(np.isfinite(sec), axis=-1))) == want
+        if len(sols):
+            assert_allclose(m.fk(sols), np.tile([rho, 0.0, z], (len(sols), 1)), atol=1e-9)
+            assert_allclose(m.fk(sec[:len(sols)]), np.tile([rho, 0.0, z], (len(sols), 1)), atol=1e-9)
+
+
+def test_mp_count_ik_with_r3_against_the_mesh_count():
+    """The oracle itself: its count with r3 equals the FK mesh count of generic points."""
+    from ._brute import mp_count_ik, preimage_count
+
+    m = Manipulator(1.2, 0.9, 0.6, r3=0.7)
+    rng = np.random.default_rng(31)
+    th = rng.uniform(-np.pi, np.pi, (12, 3))
+    th = th[np.abs(m.det_jacobian(th[:, 1], th[:, 2])) > 0.05]
+    p = m.fk(th)
+    pts = np.column_stack([np.hypot(p[:, 0], p[:, 1]), p[:, 2]])
+    want = preimage_count(m, pts, n=800).tolist()
+    assert [mp_count_ik(m, r, z) for r, z in pts] == want

@@ -11,7 +11,7 @@ from fractions import Fraction
 
 # --- kinematics, IK, singular curves, cusps, aspects, regions, posture --------
 
-# polynomial roots (numerics, ik, cusps)
+# polynomial roots (numerics, quartic_roots, ik, cusps)
 #: A root ``r`` of the IK quartic is counted as real by :func:`cuspidal.n_ik`
 #: when ``|Im r| <= REAL_ROOT_TOL (1 + |r|)``: the companion-matrix
 #: eigenvalues of a well-conditioned quartic are accurate to ~1e-13, and a
@@ -62,15 +62,6 @@ SINGULAR_LINE_TOL = 1e-12
 #: A configuration solves the IK of ``p`` when ``|fk(theta) - p| <=
 #: IK_RESIDUAL_TOL (1 + |p|)``: about 1e4 roundings of the forward kinematics.
 IK_RESIDUAL_TOL = 1e-9
-#: The IK with an offset (:mod:`cuspidal.offset_ik`) takes the root ``t = inf``
-#: when the quartic's leading coefficient is below this times the largest one
-#: (a root ``|t| > 1e12``, ``|theta3 - pi| < 2e-12``, is the same configuration
-#: to rounding).
-IK_LEAD_ZERO_TOL = 1e-12
-#: The IK with an offset (:mod:`cuspidal.offset_ik`): two solutions closer than
-#: this in every joint (radians, wrapped) are the same solution found from two
-#: roots of a near double root.
-IK_DUPLICATE_TOL = 1e-7
 #: ``rcond`` of the least-squares Newton step of :func:`cuspidal.ik`: singular
 #: values below this (relative) are ignored, so a step near a singularity
 #: stays bounded.
