@@ -230,3 +230,32 @@ def test_offset_region_next_to_the_axis():
     regions = workspace_regions(m)
     samples = np.array([r.sample for r in regions.regions])
     assert preimage_count(m, samples, n=2400).tolist() == [r.n_ik for r in regions.regions]
+
+
+# the two sweep failures of data/offset_atlas_types.csv (slice d3-1.36, r3 = 1): a
+# short piece steep in theta3 (near a fold with small D) read rho at the middle of
+# its theta3 bracket, 1e-13 off, so its crossing with another piece came out 7e-13
+# from the node level of cuspidal.nodes; the sweep got a spurious thin slab
+# between the two and could not order the pieces in it.
+SWEEP_FAILED_R3 = [(1.36, 1.3125, 0.025), (1.36, 1.4375, 0.125)]
+
+
+@pytest.mark.parametrize("params", SWEEP_FAILED_R3)
+def test_offset_crossings_agree_with_the_closed_form_nodes(params):
+    from cuspidal.nodes import node_points
+
+    m = Manipulator(*params, r3=1.0)
+    nz = np.unique(np.abs(node_points(m).z))
+    cz = np.array(sorted(crossing_points(m)[:, 1]))
+    assert len(cz) == len(nz) >= 1
+    assert_allclose(cz, nz, rtol=0, atol=1e-14)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("params", SWEEP_FAILED_R3)
+def test_offset_formerly_failed_sweeps_against_forward_kinematics(params):
+    m = Manipulator(*params, r3=1.0)
+    regions = workspace_regions(m)
+    samples = np.array([r.sample for r in regions.regions])
+    assert preimage_count(m, samples, n=2400).tolist() == [r.n_ik for r in regions.regions]
+    assert 4 in regions.counts()

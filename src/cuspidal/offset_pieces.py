@@ -272,7 +272,16 @@ def _rho_at(m: Manipulator, a, b, inc, level) -> np.ndarray:
         right = below == inc
         lo = np.where(right, mid, lo)
         hi = np.where(right, hi, mid)
-    return section_point(m, 0.5 * (lo + hi))[0]
+    # ``lo, hi`` are (nearly) adjacent doubles.  Where a piece is steep in
+    # theta3 (near a fold with small D: |d(rho, z)/d theta3| of 1e3 and more)
+    # one ulp of theta3 moves rho by 1e-13, so rho is interpolated linearly in
+    # z between the two ends of the bracket rather than read at its middle.
+    rl, zl = section_point(m, lo)
+    rh, zh = section_point(m, hi)
+    dz = zh - zl
+    with np.errstate(divide="ignore", invalid="ignore"):
+        w = np.clip((np.asarray(level, dtype=float) - zl) / dz, 0.0, 1.0)
+    return np.where(dz != 0.0, rl + w * (rh - rl), section_point(m, 0.5 * (lo + hi))[0])
 
 
 def crossing_levels(m: Manipulator, pieces=None) -> list[float]:
