@@ -46,12 +46,11 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .kinematics import Manipulator, check_manipulator, fk
-from .numerics import batch_roots, sign_variations, sturm_chain
+from .numerics import sign_variations, sturm_chain
 from .offset_cusps import _count_cusps_flat_r3, _cusp_points_r3
-from .sextic import CuspPoints, _polish_sextic, _section, cusp_admissibility, cusp_sextic
+from .sextic import CuspPoints, _polish_sextic, _section, _sextic_roots, cusp_admissibility, cusp_sextic
 from .tolerances import (
     COUNT_CHUNK,
-    CUSP_LEAD_ZERO_TOL,
     CUSP_REAL_ROOT_TOL,
 )
 from .validation import check_supported, positive_array, real_array
@@ -68,20 +67,8 @@ __all__ = [
 def _cusp_candidates(d3, d4, r2, imag_tol: float = CUSP_REAL_ROOT_TOL):
     """Real roots of ``S`` and their admissibility data, vectorized."""
     d3, d4, r2 = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (d3, d4, r2)))
-    c = cusp_sextic(d3, d4, r2)
-    # On lead_S (d3 = d4 (1 + r2^2)) the leading coefficient vanishes: one root
-    # is t = inf, theta3 = pi, and the others are those of the quintic.
-    lead0 = np.abs(c[..., 0]) <= CUSP_LEAD_ZERO_TOL * np.max(np.abs(c), axis=-1)
-    roots = np.empty(c.shape[:-1] + (6,), dtype=complex)
-    if np.any(~lead0):
-        roots[~lead0] = batch_roots(c[~lead0])
-    if np.any(lead0):
-        roots[lead0, :5] = batch_roots(c[lead0][..., 1:])
-        roots[lead0, 5] = np.inf
-    with np.errstate(invalid="ignore"):
-        real = np.abs(roots.imag) <= imag_tol * (1.0 + np.abs(roots))
-    real |= np.isinf(roots.real)
-    t = roots.real
+    # on lead_S one root is t = inf (theta3 = pi): see sextic._sextic_roots
+    t, real = _sextic_roots(d3, d4, r2, imag_tol)
     th3 = 2.0 * np.arctan(t)
     s3, c3 = np.sin(th3), np.cos(th3)
     D = d3[..., None] * s3 - r2[..., None] * c3
