@@ -141,6 +141,49 @@ class Classification:
     sides_note: str | None = None
     r3: float = 0.0
 
+    @classmethod
+    def from_parts(cls, m, *, n_cusps: int, regions, asp, generic: bool, homotopy: str | None,
+                   surfaces_on: tuple[str, ...] = (), **extra) -> Classification:
+        """The classification assembled from its computed parts.
+
+        Parameters
+        ----------
+        m : Manipulator
+        n_cusps : int
+        regions : cuspidal.regions.Regions
+            The workspace regions (nodes, counts, ``n_ik_max``, void).
+        asp : cuspidal.aspects.Aspects
+            The aspects (strict and merged counts, tangency).
+        generic : bool
+        homotopy : str or None
+        surfaces_on : tuple of str
+            The surfaces (or, with ``r3 != 0``, the events) the manipulator lies
+            on; the first is reported as ``degenerate``, else a tangency of the
+            singular curves if ``asp`` found one.
+        **extra
+            The remaining fields (``sides``, ``sides_note``, ``r3``).
+        """
+        degenerate = surfaces_on[0] if surfaces_on else None
+        if degenerate is None and asp.tangency:
+            degenerate = "tangency of singular curves"
+        return cls(
+            d3=m.d3, d4=m.d4, r2=m.r2,
+            n_cusps=n_cusps,
+            n_nodes=len(regions.nodes),
+            n_aspects=asp.n_aspects,
+            n_aspects_merged=asp.n_aspects_merged,
+            generic=generic,
+            n_ik_max=regions.n_ik_max,
+            homotopy=homotopy,
+            void=regions.void,
+            n_regions=regions.n_regions,
+            region_counts=tuple(regions.counts()),
+            cuspidal=n_cusps > 0,
+            degenerate=degenerate,
+            surfaces_on=surfaces_on,
+            **extra,
+        )
+
     @property
     def kind(self) -> str:
         """``'binary'`` or ``'quaternary'``."""

@@ -192,26 +192,6 @@ def _classify_point(m: Manipulator) -> Classification:
         problem = str(exc)
     if problem is not None:
         _unresolved(m, problem)
-    n_ik_max = regions.n_ik_max
-    homotopy = homotopy_class(singular_curves(m)) if generic and n_ik_max == 4 else None
-    degenerate = on[0] if on else None
-    if degenerate is None and asp.tangency:
-        degenerate = "tangency of singular curves"
-    return Classification(
-        d3=m.d3,
-        d4=m.d4,
-        r2=m.r2,
-        n_cusps=n_cusps,
-        n_nodes=len(regions.nodes),
-        n_aspects=asp.n_aspects,
-        n_aspects_merged=asp.n_aspects_merged,
-        generic=generic,
-        n_ik_max=n_ik_max,
-        homotopy=homotopy,
-        void=regions.void,
-        n_regions=regions.n_regions,
-        region_counts=tuple(regions.counts()),
-        cuspidal=n_cusps > 0,
-        degenerate=degenerate,
-        surfaces_on=on,
-    )
+    homotopy = homotopy_class(singular_curves(m)) if generic and regions.n_ik_max == 4 else None
+    return Classification.from_parts(m, n_cusps=n_cusps, regions=regions, asp=asp, generic=generic,
+                                     homotopy=homotopy, surfaces_on=on)
