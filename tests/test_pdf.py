@@ -67,7 +67,9 @@ def _chapters(repo_root):
             first = "".join(json.loads(nb.read_text())["cells"][0]["source"])
         else:
             first = (repo_root / f"{f}.md").read_text()
-        titles.append(next(ln[2:].strip() for ln in first.splitlines() if ln.startswith("# ")))
+        title = next(ln[2:].strip() for ln in first.splitlines() if ln.startswith("# "))
+        # inline math of a heading as the PDF's text shows it: $r_3$ -> r3
+        titles.append(re.sub(r"\$([^$]*)\$", lambda g: re.sub(r"[\\_{}^]", "", g.group(1)), title))
     return titles
 
 
