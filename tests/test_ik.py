@@ -282,7 +282,8 @@ def test_near_the_singular_curves_ik_and_n_ik_agree_with_an_mpmath_count(delta):
 
 
 def _offset_singular_configuration(m, rng):
-    """A configuration ``(theta2, theta3)`` on the singular set of ``m`` (``r3 != 0``),
+    """A configuration ``(theta2, theta3)`` on the singular set of ``m`` (any ``r3``;
+    off the F1 lines ``A = 0`` when ``r3 = 0``),
     solved here from ``det J = d4 [A s3 + (A c2 + r3 s2) D] = 0`` (``D = d3 s3 -
     r2 c3``): ``W cos(theta2 - phi) = -A s3 / D`` with ``W = hypot(A, r3)``,
     ``phi = atan2(r3, A)``, at a ``theta3`` drawn where it has a solution."""
@@ -295,19 +296,30 @@ def _offset_singular_configuration(m, rng):
             return math.atan2(m.r3, A) + rng.choice((-1.0, 1.0)) * math.acos(g), t3
 
 
+#: The two models of the singular set, drawn side by side: the paper's family
+#: (r3 = 0, det J = d4 F1 F2) and the offset family (r3 != 0).
+MODELS = {
+    "r3=0": lambda rng: Manipulator(*rng.uniform(0.2, 3.0, 3)),
+    "r3!=0": lambda rng: Manipulator(*rng.uniform(0.2, 3.0, 3),
+                                     r3=rng.choice((-1.0, 1.0)) * rng.uniform(0.02, 1.5)),
+}
+
+
+@pytest.mark.parametrize("model", sorted(MODELS))
 @pytest.mark.parametrize("delta", [1e-6, 1e-7, 1e-8, 1e-9, 1e-10])
-def test_near_the_singular_curves_with_r3_ik_and_n_ik_agree_with_an_mpmath_count(delta):
-    """With ``r3 != 0``: section points reached by a configuration ``delta`` (in
+def test_near_the_singular_curves_ik_section_ik_and_n_ik_agree_with_an_mpmath_count(model, delta):
+    """For both models: section points reached by a configuration ``delta`` (in
     theta3) off the singular set have two nearly coincident solutions (or none
-    of the pair, on the other side of the fold); ``ik``, ``n_ik`` and
-    ``section_ik`` agree with each other and with the 60-digit count from the
-    forward kinematics (``tests._brute.mp_count_ik`` with r3), and no pair is
-    merged."""
+    of the pair, on the other side of the fold); ``ik``, ``n_ik`` and the
+    batched ``section_ik`` agree with each other and with the 60-digit count
+    from the forward kinematics (``tests._brute.mp_count_ik``), and no pair is
+    merged.  (Before ``section_ik`` took the rule of ``n_ik`` at r3 = 0, it
+    disagreed at 98 of 300 such points.)"""
     from ._brute import mp_count_ik
 
     rng = np.random.default_rng(100 + int(-np.log10(delta)))
     for _ in range(25):
-        m = Manipulator(*rng.uniform(0.2, 3.0, 3), r3=rng.choice((-1.0, 1.0)) * rng.uniform(0.02, 1.5))
+        m = MODELS[model](rng)
         t2, t3 = _offset_singular_configuration(m, rng)
         assert abs(m.det_jacobian(t2, t3)) < 1e-9
         t3 += rng.choice((-1.0, 1.0)) * delta

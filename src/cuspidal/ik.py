@@ -27,10 +27,9 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from . import offset_ik
-from .kinematics import Manipulator, check_manipulator, fk, quartic_coefficients
-from .numerics import batch_roots, wrap
-from .quartic_roots import count_real_roots, count_section, exact_count, newton_batch, solve_point, to_fmpq
-from .tolerances import IK_CANDIDATE_TOL, IK_RESIDUAL_TOL, SINGULAR_LINE_TOL
+from .kinematics import Manipulator, check_manipulator
+from .quartic_roots import count_real_roots, count_section, exact_count, solve_point, solve_section, to_fmpq
+from .tolerances import IK_RESIDUAL_TOL, SINGULAR_LINE_TOL
 from .validation import check_shape, real_array
 
 __all__ = ["ik", "n_ik", "exact_n_ik", "exact_n_ik_rational", "count_real_roots", "section_ik",
@@ -222,25 +221,34 @@ def ik(m: Manipulator, point: ArrayLike) -> np.ndarray:
     (4, True)
     """
     check_manipulator(m)
-    lift = offset_ik.lift_root if m.r3 != 0.0 else _lift
-    return solve_point(m, _validate_point(point), reach_squared(m), lambda th3, R, z: lift(m, th3, R, z))
+    return solve_point(m, _validate_point(point), reach_squared(m), _root_lift(m))
 
 
-def _lift(m: Manipulator, th3: float, R: float, z: float) -> tuple:
-    """``(theta2, u, B)`` of a root (``r3 = 0``): ``theta2 = 0`` on an F1 line."""
-    th2, A, B = lift_theta2(m, th3, R, z)
-    if abs(A) < SINGULAR_LINE_TOL:
-        th2 = 0.0
-    return th2, 1.0 + A * np.cos(th2), B
+def _root_lift(m: Manipulator):
+    """The lift ``(theta3, R, z) -> (theta2, u, B)`` of a root for the model of ``m``
+    (vectorised): with an offset :func:`cuspidal.offset_ik.lift_root`; with
+    ``r3 = 0`` :func:`lift_theta2`, ``theta2 = 0`` on an F1 line (every ``theta2``
+    solves there)."""
+    if m.r3 != 0.0:
+        return lambda th3, R, z: offset_ik.lift_root(m, th3, R, z)
+
+    def lift(th3, R, z):
+        th2, A, B = lift_theta2(m, th3, R, z)
+        th2 = np.where(np.abs(A) < SINGULAR_LINE_TOL, 0.0, th2)
+        return th2, 1.0 + A * np.cos(th2), B
+    return lift
 
 
 def section_ik(m: Manipulator, rho: ArrayLike, z: ArrayLike, tol: float = IK_RESIDUAL_TOL) -> np.ndarray:
-    """All IK solutions of many section points ``(rho, 0, z)`` at once.
+    """All IK solutions of many section points ``(rho, 0, z)`` at once, for every ``r3``.
 
-    Real roots of the quartic (4) (:data:`~cuspidal.tolerances.IK_CANDIDATE_TOL`)
-    are lifted to configurations by :func:`lift_theta2`, polished by three
-    Newton steps on the forward kinematics, and kept when
-    ``|fk(theta) - p| <= tol (1 + |p|)``.
+    The batched form of :func:`ik`, by the same rule
+    (:func:`cuspidal.quartic_roots.solve_section`): the real roots of the
+    quartic (4) as :func:`n_ik` decides them (near a double root, isolated
+    exactly and never merged), lifted (:func:`lift_theta2`, ``theta2 = 0`` on
+    an F1 line), polished by Newton steps on the forward kinematics and kept
+    when ``|fk(theta) - p| <= tol (1 + |p|)``.  So the number of solutions of
+    a row is :func:`n_ik`'s.
 
     Parameters
     ----------
@@ -253,29 +261,18 @@ def section_ik(m: Manipulator, rho: ArrayLike, z: ArrayLike, tol: float = IK_RES
     Returns
     -------
     ndarray, shape (k, 4, 3)
-        Joint angles wrapped to ``[-pi, pi)``; missing solutions are NaN.
+        Joint angles wrapped to ``[-pi, pi)``, sorted by ``theta3``; missing
+        solutions are NaN rows, last.
+
+    Examples
+    --------
+    >>> from cuspidal import Manipulator
+    >>> m = Manipulator(2, 1.5, 1)
+    >>> sols = section_ik(m, [1.0, 2.0], [0.0, 0.5])
+    >>> np.isfinite(sols[:, :, 0]).sum(axis=1).tolist() == n_ik(m, [1.0, 2.0], [0.0, 0.5]).tolist()
+    True
     """
     check_manipulator(m)
-    if m.r3 != 0.0:
-        return offset_ik.section_ik(m, rho, z, tol)
-    rho = np.atleast_1d(real_array("rho", rho))
-    z = np.atleast_1d(real_array("z", z))
-    rho, z = np.broadcast_arrays(rho, z)
-    R, Z = rho * rho + z * z, z * z
-    co = quartic_coefficients(m, R, Z)
-    roots = batch_roots(co)  # (k, 4)
-    real = np.abs(roots.imag) <= IK_CANDIDATE_TOL * (1.0 + np.abs(roots))
-    th3 = 2.0 * np.arctan(roots.real)
-    th2, A, B = lift_theta2(m, th3, R[:, None], z[:, None])
-    u = 1.0 + A * np.cos(th2)
-    th1 = -np.arctan2(B, u)
-    th = np.stack([th1, th2, th3], axis=-1)
-    p = np.stack([rho, np.zeros_like(rho), z], axis=-1)[:, None, :]
-    p = np.broadcast_to(p, th.shape)
-    ok = real & np.all(np.isfinite(th), axis=-1)
-    th = np.where(ok[..., None], th, 0.0)
-    th = newton_batch(m, th, p)
-    err = np.linalg.norm(fk(m, th) - p, axis=-1)
-    ok &= err <= tol * (1.0 + np.linalg.norm(p, axis=-1))
-    th = wrap(th)
-    return np.where(ok[..., None], th, np.nan)
+    rho, z = _section(rho, z)
+    rho, z = np.atleast_1d(rho).ravel(), np.atleast_1d(z).ravel()
+    return solve_section(m, rho, z, reach_squared(m), _root_lift(m), tol)

@@ -1,9 +1,9 @@
 """Inverse kinematics with an offset ``r3 != 0`` (layer 2).
 
 The functions of :mod:`cuspidal.ik` take the lift and the reach bound from
-here when ``m.r3 != 0`` (the real roots are decided by the rule of
-:mod:`cuspidal.quartic_roots`, the same for every ``r3``), and
-:func:`cuspidal.ik.section_ik` dispatches to :func:`section_ik`.  The IK
+here when ``m.r3 != 0`` (the real roots are decided, and the section
+points solved, by the rule of :mod:`cuspidal.quartic_roots`, the same for
+every ``r3``).  The IK
 equation is still the quartic (4) in ``t = tan(theta3/2)`` (with ``L +
 r3^2``, :func:`cuspidal.kinematics.quartic_m`): at most four solutions.  A
 real root ``theta3`` gives exactly one configuration, since ``W = sqrt(A^2 +
@@ -26,14 +26,11 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .kinematics import Manipulator, fk, quartic_coefficients
-from .numerics import wrap
+from .kinematics import Manipulator
 from .offset import check_offset
-from .quartic_roots import beyond_reach, exact_real_roots, newton_batch, root_table
-from .tolerances import IK_RESIDUAL_TOL, REAL_ROOT_TOL
 from .validation import real_array
 
-__all__ = ["lift_theta2", "lift_root", "reach_squared", "section_ik"]
+__all__ = ["lift_theta2", "lift_root", "reach_squared"]
 
 
 def reach_squared(m: Manipulator) -> float:
@@ -103,75 +100,3 @@ def lift_root(m: Manipulator, theta3: float, R: float, z: float) -> tuple:
     used by :func:`cuspidal.ik.ik` (through :func:`cuspidal.quartic_roots.solve_point`)."""
     th2, A, B = lift_theta2(m, theta3, R, z)
     return th2, 1.0 + A * np.cos(th2) + m.r3 * np.sin(th2), B
-
-
-def section_ik(m: Manipulator, rho: ArrayLike, z: ArrayLike, tol: float = IK_RESIDUAL_TOL) -> np.ndarray:
-    """All IK solutions of many section points ``(rho, 0, z)`` (``r3 != 0``).
-
-    The real roots of the quartic by the rule of :func:`cuspidal.n_ik`
-    (:func:`cuspidal.quartic_roots.root_table`) lifted by :func:`lift_theta2`,
-    polished by Newton steps on the forward kinematics and kept when
-    ``|fk(theta) - p| <= tol (1 + |p|)``.  A quartic with a near double root
-    takes the roots isolated exactly (not polished, never merged), so the
-    number of solutions of a row is :func:`cuspidal.n_ik`'s.
-
-    Parameters
-    ----------
-    m : Manipulator
-        With ``r3 != 0``.
-    rho, z : array_like
-        Broadcastable section coordinates (finite reals).
-    tol : float
-        Relative residual below which a configuration is kept.
-
-    Returns
-    -------
-    ndarray, shape (k, 4, 3)
-        Joint angles wrapped to ``[-pi, pi)``, sorted by ``theta3`` (NaN
-        rows, for missing solutions, last).
-    """
-    check_offset(m)
-    rho, z = _section(rho, z)
-    rho, z = np.atleast_1d(rho).ravel(), np.atleast_1d(z).ravel()
-    k = len(rho)
-    out = np.full((k, 4, 3), np.nan)
-    with np.errstate(over="ignore"):
-        R = rho * rho + z * z
-    inside = ~beyond_reach(R, reach_squared(m))
-    if not np.any(inside):
-        return out
-    R, Zs, rr, zz = R[inside], z[inside] ** 2, rho[inside], z[inside]
-    th3, real, exact = _theta3_table(m, quartic_coefficients(m, R, Zs), rr, zz)
-    th2, A, B = lift_theta2(m, th3, R[:, None], zz[:, None])
-    u = 1.0 + A * np.cos(th2) + m.r3 * np.sin(th2)
-    th1 = -np.arctan2(B, u)
-    th = np.stack([th1, th2, th3], axis=-1)
-    p = np.broadcast_to(np.stack([rr, np.zeros_like(rr), zz], axis=-1)[:, None, :], th.shape)
-    th = np.where(real[..., None], th, 0.0)
-    polished = newton_batch(m, th, p, iters=4)
-    th = np.where(exact[:, None, None], th, polished)  # exact roots: not polished
-    err = np.linalg.norm(fk(m, th) - p, axis=-1)
-    ok = real & (err <= tol * (1.0 + np.linalg.norm(p, axis=-1)))
-    sols = np.where(ok[..., None], wrap(th), np.nan)
-    key = np.where(np.isnan(sols[..., 2]), np.inf, sols[..., 2])
-    order = np.argsort(key, axis=1, kind="stable")
-    out[inside] = np.take_along_axis(sols, order[..., None], axis=1)
-    return out
-
-
-def _theta3_table(m: Manipulator, co: np.ndarray, rho: np.ndarray, z: np.ndarray) -> tuple:
-    """``theta3`` of the real roots of quartics (rows), the rule of
-    :func:`cuspidal.quartic_roots.root_table`: ``(theta3, real, exact)`` of
-    shapes (k, 4), (k, 4), (k,); rows with a near double root (``exact``) take
-    the roots isolated exactly at ``(rho, 0, z)``."""
-    _, roots, lead0, ambiguous = root_table(co)
-    with np.errstate(invalid="ignore"):
-        real = np.abs(roots.imag) <= REAL_ROOT_TOL * (1.0 + np.abs(roots))
-    th3 = 2.0 * np.arctan(np.nan_to_num(roots.real))
-    th3[lead0, 3], real[lead0, 3] = np.pi, True  # the root t = inf
-    for j in np.flatnonzero(ambiguous):
-        ts, at_inf = exact_real_roots(m, np.array([rho[j], 0.0, z[j]]))
-        vals = [np.pi] * at_inf + [2.0 * np.arctan(t) for t in ts]
-        th3[j], real[j] = 0.0, False
-        th3[j, :len(vals)], real[j, :len(vals)] = vals, True
-    return th3, real, ambiguous

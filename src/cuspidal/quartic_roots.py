@@ -40,11 +40,11 @@ from .tolerances import (
 
 __all__ = ["count_real_roots", "root_table", "to_fmpq", "exact_quartic", "exact_count",
            "exact_real_roots", "beyond_reach", "count_section", "theta3_candidates",
-           "solve_point", "newton", "newton_batch"]
+           "solve_point", "solve_section", "newton", "newton_batch"]
 
 #: ``lift(theta3, R, z) -> (theta2, u, B)``: the configuration of a root, ``u``
 #: and ``B`` the arm-plane coordinates of the end point (``theta1 = atan2(y, x)
-#: - atan2(B, u)``).
+#: - atan2(B, u)``); vectorised (:func:`solve_section` passes arrays).
 Lift = Callable[[float, float, float], tuple]
 
 
@@ -227,6 +227,65 @@ def solve_point(m: Manipulator, p: np.ndarray, reach2: float, lift: Lift) -> np.
         return np.empty((0, 3))
     sols = np.array(sols)
     return sols[np.argsort(sols[:, 2], kind="stable")]
+
+
+def _theta3_table(m: Manipulator, co: np.ndarray, rho: np.ndarray, z: np.ndarray) -> tuple:
+    """``theta3`` of the real roots of quartics (rows) by the rule of :func:`root_table`:
+    ``(theta3, real, exact)`` of shapes (k, 4), (k, 4), (k,); rows with a near
+    double root (``exact``) take the roots isolated exactly at ``(rho, 0, z)``."""
+    _, roots, lead0, ambiguous = root_table(co)
+    with np.errstate(invalid="ignore"):
+        real = np.abs(roots.imag) <= REAL_ROOT_TOL * (1.0 + np.abs(roots))
+    th3 = 2.0 * np.arctan(np.nan_to_num(roots.real))
+    th3[lead0, 3], real[lead0, 3] = np.pi, True  # the root t = inf
+    for j in np.flatnonzero(ambiguous):
+        ts, at_inf = exact_real_roots(m, np.array([rho[j], 0.0, z[j]]))
+        vals = [np.pi] * at_inf + [2.0 * np.arctan(t) for t in ts]
+        th3[j], real[j] = 0.0, False
+        th3[j, :len(vals)], real[j, :len(vals)] = vals, True
+    return th3, real, ambiguous
+
+
+def solve_section(m: Manipulator, rho: np.ndarray, z: np.ndarray, reach2: float, lift: Lift,
+                  tol: float = IK_RESIDUAL_TOL) -> np.ndarray:
+    """Every real IK solution of many section points ``(rho, 0, z)`` (1-D arrays, validated).
+
+    The batched form of :func:`solve_point`, by the same rule: the real
+    roots of :func:`root_table` (a quartic with a near double root takes the
+    roots isolated exactly, neither polished nor merged), lifted by ``lift``,
+    polished by :func:`newton_batch` and kept when ``|fk(theta) - p| <= tol
+    (1 + |p|)``; none beyond ``reach2``.  So the number of solutions of a row
+    is :func:`count_section`'s.
+
+    Returns
+    -------
+    ndarray, shape (k, 4, 3)
+        Joint angles wrapped to ``[-pi, pi)``, sorted by ``theta3``, NaN rows
+        (missing solutions) last.
+    """
+    k = len(rho)
+    out = np.full((k, 4, 3), np.nan)
+    with np.errstate(over="ignore"):
+        R = rho * rho + z * z
+    inside = ~beyond_reach(R, reach2)
+    if not np.any(inside):
+        return out
+    R, rr, zz = R[inside], rho[inside], z[inside]
+    th3, real, exact = _theta3_table(m, quartic_coefficients(m, R, zz * zz), rr, zz)
+    th2, u, B = lift(th3, R[:, None], zz[:, None])
+    th = np.stack([-np.arctan2(B, u), th2, th3], axis=-1)
+    p = np.broadcast_to(np.stack([rr, np.zeros_like(rr), zz], axis=-1)[:, None, :], th.shape)
+    real &= np.all(np.isfinite(th), axis=-1)
+    th = np.where(real[..., None], th, 0.0)
+    polished = newton_batch(m, th, p, iters=4)
+    th = np.where(exact[:, None, None], th, polished)  # exact roots: not polished
+    err = np.linalg.norm(fk(m, th) - p, axis=-1)
+    ok = real & (err <= tol * (1.0 + np.linalg.norm(p, axis=-1)))
+    sols = np.where(ok[..., None], wrap(th), np.nan)
+    key = np.where(np.isnan(sols[..., 2]), np.inf, sols[..., 2])
+    order = np.argsort(key, axis=1, kind="stable")
+    out[inside] = np.take_along_axis(sols, order[..., None], axis=1)
+    return out
 
 
 def newton(m: Manipulator, th: np.ndarray, p: np.ndarray, iters: int = 3) -> np.ndarray:

@@ -22,11 +22,6 @@ REAL_ROOT_TOL = 1e-9
 #: ``theta3 = pi``) for :func:`cuspidal.n_ik` when below this times the
 #: largest coefficient: the cancellation error of ``m5 - m2 + m0``.
 COUNT_LEAD_ZERO_TOL = 1e-14
-#: :func:`cuspidal.ik.section_ik` admits a root as a *candidate* when
-#: ``|Im r| <= IK_CANDIDATE_TOL (1 + |r|)``: looser than
-#: :data:`REAL_ROOT_TOL` because every candidate is then polished and kept
-#: only if its forward kinematics hits the point (:data:`IK_RESIDUAL_TOL`).
-IK_CANDIDATE_TOL = 1e-6
 #: A quartic has a *near double root* when a complex root has ``0 < |Im r| <=
 #: AMBIGUOUS_ROOT_TOL (1 + |r|)^2`` or two real roots are closer than that
 #: (``(1 + |t|)^2``: a distance ``dt`` is ``2 dt / (1 + t^2)`` in ``theta3 = 2
@@ -69,7 +64,7 @@ NEWTON_RCOND = 1e-12
 #: A Newton step on ``fk(theta) = p`` longer than this (radians) is refused
 #: by :func:`cuspidal.ik`: a correct lift is already within rounding.
 NEWTON_MAX_STEP = 1e-3
-#: The batched Newton polish of :func:`cuspidal.ik.section_ik` skips
+#: The batched Newton polish of :func:`cuspidal.ik.section_ik` (every ``r3``) skips
 #: configurations with ``|det J|`` below this (no step is defined there).
 NEWTON_DET_TOL = 1e-14
 #: ... and refuses steps longer than this (radians).
