@@ -331,3 +331,13 @@ def test_offset_classify_random_against_independent_routes():
         regions = workspace_regions(m)
         samples = np.array([r.sample for r in regions.regions])
         assert preimage_count(m, samples, n=1400).tolist() == [r.n_ik for r in regions.regions], m
+
+
+def test_unresolved_error_is_public():
+    """The documented failure of ``classify`` is importable from the package itself."""
+    import cuspidal
+    from cuspidal.classification import UnresolvedError as defined
+
+    assert cuspidal.UnresolvedError is defined is UnresolvedError
+    assert "UnresolvedError" in cuspidal.__all__
+    assert issubclass(cuspidal.UnresolvedError, RuntimeError)

@@ -7,7 +7,7 @@ workspace with their numbers of IK solutions, and one :func:`classify`.
 """
 
 from .aspects import Aspects, aspects
-from .classify import Classification, classify
+from .classify import Classification, UnresolvedError, classify
 from .cusps import CuspPoints, count_cusps, cusp_points
 from .ik import ik, n_ik
 from .kinematics import Manipulator, det_jacobian, fk, jacobian, quartic_coefficients
@@ -32,6 +32,7 @@ __all__ = [
     "Manipulator",
     "Regions",
     "SingularCurve",
+    "UnresolvedError",
     "aspects",
     "classify",
     "count_cusps",
