@@ -306,7 +306,9 @@ MODELS = {
 
 
 @pytest.mark.parametrize("model", sorted(MODELS))
-@pytest.mark.parametrize("delta", [1e-6, 1e-7, 1e-8, 1e-9, 1e-10])
+@pytest.mark.parametrize("delta", [pytest.param(1e-6, marks=pytest.mark.slow), 1e-7,
+                                   pytest.param(1e-8, marks=pytest.mark.slow),
+                                   pytest.param(1e-9, marks=pytest.mark.slow), 1e-10])
 def test_near_the_singular_curves_ik_section_ik_and_n_ik_agree_with_an_mpmath_count(model, delta):
     """For both models: section points reached by a configuration ``delta`` (in
     theta3) off the singular set have two nearly coincident solutions (or none
