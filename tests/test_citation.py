@@ -231,6 +231,20 @@ def test_how_to_cite_lists_every_figure_and_table(repo_root):
         assert f'href="{_page_of(repo_root, name)}.html#{name}"' in page, name
 
 
+@pytest.mark.pdf
+def test_how_to_cite_folds_every_bibtex_block(repo_root):
+    """Every BibTeX entry of the page "How to cite" (the book, the paper, each figure
+    and table) is folded in a <details> block, whose <pre> wraps (no sideways scroll)."""
+    page = _html(repo_root, "how_to_cite")
+    pre = [m.start() for m in re.finditer(r"<pre", page)]
+    assert len(pre) >= 2 + len(_notebook_labels(repo_root, "fig-")) + len(cuspidal_cite.TABLES)
+    spans = [(m.start(), page.find("</details>", m.start()))
+             for m in re.finditer(r'<details class="cite-this">', page)]
+    for i in pre:
+        assert any(a < i < b for a, b in spans), page[i:i + 120]
+    assert "@inproceedings{baili2003," in html.unescape(re.sub(r"<[^>]+>", "", page))
+
+
 def _page_of(repo_root, name):
     for stem, n in _notebook_labels(repo_root, "fig-"):
         if n == name:

@@ -12,7 +12,11 @@
   and a plain-text line naming the book, its version, the figure's stable name
   and the paper's figure or table it reproduces. The stable name is the label,
   so a citation survives the renumbering of the book's figures.
-* The directive ``{cite-list}`` (page "How to cite") lists them all.
+* The directive ``{cite-list}`` (page "How to cite") lists them all, each
+  entry's BibTeX folded in HTML (``<details>``; printed in full in the PDF).
+* ``{cite-book}`` and ``{cite-paper}`` give the citation of the whole book and
+  of the paper it reproduces: a plain-text line, and the BibTeX folded in the
+  same way.
 
 Which paper element a label reproduces is read from the label itself:
 ``fig-5d-...`` is the paper's Figure 5(d), ``fig-1-...`` its Figure 1,
@@ -54,6 +58,14 @@ PAPER_FULL = (
     "positioning manipulators, Proceedings of the 11th International Conference "
     "on Advanced Robotics (ICAR 2003), Coimbra, Portugal, 2003"
 )
+PAPER_BIBTEX = """@inproceedings{baili2003,
+  author    = {Baili, Maher and Wenger, Philippe and Chablat, Damien},
+  title     = {Classification of one family of {3R} positioning manipulators},
+  booktitle = {Proceedings of the 11th International Conference on Advanced
+               Robotics (ICAR 2003)},
+  address   = {Coimbra, Portugal},
+  year      = {2003},
+}"""
 AUTHOR = "The cuspidal contributors"
 SHORT_CAPTION_CHARS = 110
 
@@ -183,6 +195,11 @@ class cite_this(nodes.General, nodes.Element):
     """The folded block under a caption: <details> in HTML, nothing elsewhere."""
 
 
+class folded(nodes.General, nodes.Element):
+    """BibTeX folded under a summary line (``summary``): <details> in HTML, its
+    children printed in full elsewhere (the PDF)."""
+
+
 class cite_list(nodes.General, nodes.Element):
     """Placeholder of the {cite-list} directive, filled when the doctree is resolved."""
 
@@ -193,6 +210,15 @@ def visit_cite_this_html(self, node):
 
 def depart_cite_this_html(self, node):
     self.body.append("</details>\n")
+
+
+def visit_folded_html(self, node):
+    self.body.append('<details class="cite-this"><summary>%s</summary>\n'
+                     % self.encode(node.get("summary", "BibTeX")))
+
+
+def visit_plain(self, node):
+    """Elsewhere than HTML: the children, unfolded."""
 
 
 def skip(self, node):
@@ -232,8 +258,23 @@ class CiteBookDirective(Directive):
     def run(self):
         cfg = self.state.document.settings.env.config
         bib, plain = book_citation(cfg)
-        return [nodes.literal_block(bib, bib, language="bibtex"),
-                nodes.paragraph("", "", nodes.strong("", "Plain text: "), nodes.Text(plain))]
+        return _plain_and_bibtex(plain, bib)
+
+
+class CitePaperDirective(Directive):
+    """``{cite-paper}``: the citation of the paper the book reproduces."""
+
+    has_content = False
+
+    def run(self):
+        plain = PAPER_FULL.replace(", Proceedings", ". In: Proceedings", 1) + "."
+        return _plain_and_bibtex(plain, PAPER_BIBTEX)
+
+
+def _plain_and_bibtex(plain: str, bib: str) -> list[nodes.Node]:
+    """A plain-text citation, then its BibTeX folded."""
+    return [nodes.paragraph("", "", nodes.strong("", "Plain text: "), nodes.Text(plain)),
+            folded("", nodes.literal_block(bib, bib, language="bibtex"), summary="BibTeX")]
 
 
 def _cite_block(c: Citation) -> list[nodes.Node]:
@@ -422,7 +463,7 @@ def on_doctree_resolved(app: Sphinx, doctree, fromdocname: str) -> None:
                 head += nodes.Text(f" ({c.kind}, chapter “{c.chapter}”): {c.description}. "
                                    + c.origin[0].upper() + c.origin[1:] + ".")
                 out.append(head)
-                out.extend(_cite_block(c))
+                out.append(folded("", *_cite_block(c), summary="BibTeX and plain text"))
         if not out:
             logger.warning("cuspidal_cite: {cite-list} found no figure or table to list",
                            location=fromdocname)
@@ -442,9 +483,13 @@ def setup(app: Sphinx):
     app.add_node(cite_this, html=(visit_cite_this_html, depart_cite_this_html),
                  latex=(skip, None), text=(skip, None), man=(skip, None),
                  texinfo=(skip, None))
+    app.add_node(folded, html=(visit_folded_html, depart_cite_this_html),
+                 latex=(visit_plain, visit_plain), text=(visit_plain, visit_plain),
+                 man=(visit_plain, visit_plain), texinfo=(visit_plain, visit_plain))
     app.add_node(cite_list, html=(skip, None), latex=(skip, None))
     app.add_directive("cite-list", CiteListDirective)
     app.add_directive("cite-book", CiteBookDirective)
+    app.add_directive("cite-paper", CitePaperDirective)
     app.connect("config-inited", on_config_inited, priority=400)
     app.connect("doctree-read", on_doctree_read)
     app.connect("env-purge-doc", on_purge)
