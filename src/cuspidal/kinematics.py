@@ -44,6 +44,8 @@ __all__ = [
     "jacobian",
     "det_jacobian",
     "quartic_m",
+    "quartic_terms",
+    "quartic_from_terms",
     "quartic_coefficients",
 ]
 
@@ -258,6 +260,42 @@ def det_jacobian(m: Manipulator, theta2: ArrayLike, theta3: ArrayLike) -> np.nda
     return m.d4 * (m.d3 + m.d4 * c3) * (s3 + c2 * (m.d3 * s3 - m.r2 * c3))
 
 
+def quartic_terms(d3, d4, r2, L, R, Z) -> tuple:
+    """The coefficients ``m0 .. m5`` of the IK equation (3), in any arithmetic.
+
+    Written once for every number type that has ``+``, ``-``, ``*`` and
+    division by 4: floats and numpy arrays, ``flint.fmpq`` (exact), ``flint.arb``
+    (balls), ``mpmath.mpf``, sympy expressions -- in the manner of sympy's
+    domains, the arithmetic is the arguments' own.  ``L = d3^2 + d4^2 + r2^2
+    (+ r3^2)`` is passed in: it is the only place where an offset ``r3``
+    enters (:func:`quartic_m`).  ``m3 .. m5`` do not depend on ``(R, Z)``.
+
+    Examples
+    --------
+    Exactly, at the point ``fk(0, 0, 0) = (9/2, 1, 0)`` of the paper's Figure 1
+    manipulator (``R = 85/4``, ``L = 29/4``), where ``t = 0`` must be a root:
+
+    >>> from fractions import Fraction as F
+    >>> terms = quartic_terms(F(2), F(3, 2), F(1), F(29, 4), F(85, 4), F(0))
+    >>> [str(v) for v in quartic_from_terms(*terms)]
+    ['90', '-57', '72', '-21', '0']
+    """
+    m0 = -(R - Z) + r2 * r2 + (R + 1 - L) ** 2 / 4
+    m1 = (L - R + 1) * d4 * r2
+    m2 = (L - R - 1) * d4 * d3
+    m3 = 2 * r2 * d3 * d4 * d4
+    m4 = d4 * d4 * (r2 * r2 + 1)
+    m5 = d3 * d3 * d4 * d4
+    return m0, m1, m2, m3, m4, m5
+
+
+def quartic_from_terms(m0, m1, m2, m3, m4, m5) -> tuple:
+    """The coefficients ``(a, b, c, d, e)`` of the quartic (4) from ``m0 .. m5``
+    (the substitution ``t = tan(theta3/2)``), in any arithmetic."""
+    return (m5 - m2 + m0, -2 * m3 + 2 * m1, -2 * m5 + 4 * m4 + 2 * m0, 2 * m3 + 2 * m1,
+            m5 + m2 + m0)
+
+
 def quartic_m(m: Manipulator, R: ArrayLike, Z: ArrayLike) -> tuple:
     """The coefficients ``m0 .. m5`` of the IK equation (3), as derived.
 
@@ -266,7 +304,9 @@ def quartic_m(m: Manipulator, R: ArrayLike, Z: ArrayLike) -> tuple:
     ``L = d3^2 + d4^2 + r2^2`` (``+ r3^2`` with an offset ``r3``: it is the
     only place where ``r3`` enters).  The paper prints ``m2`` twice in (3) (the
     ``sin theta3`` term is ``m1``) and ``m3 = 2 r2 d3 d4``; the derivation
-    gives ``m3 = 2 r2 d3 d4^2`` (see the Problem-formulation chapter).
+    gives ``m3 = 2 r2 d3 d4^2`` (see the Problem-formulation chapter).  The
+    formulas are :func:`quartic_terms`, here in floats, broadcast over
+    ``(R, Z)``.
 
     Parameters
     ----------
@@ -280,13 +320,8 @@ def quartic_m(m: Manipulator, R: ArrayLike, Z: ArrayLike) -> tuple:
     L = d3 * d3 + d4 * d4 + r2 * r2
     if m.r3 != 0.0:
         L = L + m.r3 * m.r3
-    m0 = -(R - Z) + r2 * r2 + (R + 1.0 - L) ** 2 / 4.0
-    m1 = (L - R + 1.0) * d4 * r2
-    m2 = (L - R - 1.0) * d4 * d3
-    m3 = 2.0 * r2 * d3 * d4 * d4 + 0.0 * R
-    m4 = d4 * d4 * (r2 * r2 + 1.0) + 0.0 * R
-    m5 = d3 * d3 * d4 * d4 + 0.0 * R
-    return m0, m1, m2, m3, m4, m5
+    m0, m1, m2, m3, m4, m5 = quartic_terms(d3, d4, r2, L, R, Z)
+    return m0, m1, m2, m3 + 0.0 * R, m4 + 0.0 * R, m5 + 0.0 * R
 
 
 def quartic_coefficients(m: Manipulator, R: ArrayLike, Z: ArrayLike) -> np.ndarray:
@@ -307,14 +342,4 @@ def quartic_coefficients(m: Manipulator, R: ArrayLike, Z: ArrayLike) -> np.ndarr
     >>> m.quartic_coefficients(21.25, 0.0).round(6).tolist()  # theta = 0
     [90.0, -57.0, 72.0, -21.0, 0.0]
     """
-    m0, m1, m2, m3, m4, m5 = quartic_m(m, R, Z)
-    return np.stack(
-        [
-            m5 - m2 + m0,
-            -2.0 * m3 + 2.0 * m1,
-            -2.0 * m5 + 4.0 * m4 + 2.0 * m0,
-            2.0 * m3 + 2.0 * m1,
-            m5 + m2 + m0,
-        ],
-        axis=-1,
-    )
+    return np.stack(quartic_from_terms(*quartic_m(m, R, Z)), axis=-1)

@@ -15,7 +15,8 @@ import numpy as np
 from . import offset_features
 from .cusps import CuspPoints
 from .ik import lift_theta2
-from .kinematics import Manipulator, check_manipulator, quartic_coefficients
+from .kinematics import Manipulator, check_manipulator
+from .node_equations import double_root_pair, node_equation, node_spheres
 from .tolerances import NODE_EQUATION_TOL, NODE_TOL, NODE_Z_PREC_BITS
 from .validation import validate_tolerance
 
@@ -36,23 +37,22 @@ def _node_z_sign(m: Manipulator, sphere: int) -> int:
     old = flint.ctx.prec
     flint.ctx.prec = NODE_Z_PREC_BITS
     try:
-        d3, d4, r2 = (flint.arb(float(v)) for v in (m.d3, m.d4, m.r2))
-        root = (((d3 - 1) ** 2 + r2**2) * ((d3 + 1) ** 2 + r2**2)).sqrt()
-        R = d4 * d4 + sphere * root
-        L = d3 * d3 + d4 * d4 + r2 * r2
-        m0 = -R + r2 * r2 + (R + 1 - L) ** 2 / 4
-        m1 = (L - R + 1) * d4 * r2
-        m2 = (L - R - 1) * d4 * d3
-        m3 = 2 * r2 * d3 * d4 * d4
-        m5 = d3 * d3 * d4 * d4
-        a0, b, dd, e0 = m5 - m2 + m0, -2 * m3 + 2 * m1, 2 * m3 + 2 * m1, m5 + m2 + m0
-        num, den = a0 * dd * dd - e0 * b * b, b * b - dd * dd
+        _, num, den = _arb_node_equation(m, sphere)
         if 0 in den:
             return 0
         Z = num / den
         return 0 if 0 in Z else (1 if Z > 0 else -1)
     finally:
         flint.ctx.prec = old
+
+
+def _arb_node_equation(m: Manipulator, sphere: int) -> tuple:
+    """``(R, quartic at Z = 0, num, den)`` of :func:`cuspidal.kinematics.node_equation`
+    on the sphere ``sphere`` in ``arb`` balls of the exact parameters ``(d3, d4,
+    r2)`` (at the caller's precision)."""
+    d3, d4, r2 = (flint.arb(float(v)) for v in (m.d3, m.d4, m.r2))
+    R = node_spheres(d3, d4, r2, lambda v: v.sqrt())[0 if sphere > 0 else 1]
+    return (R, *node_equation(d3, d4, r2, R))
 
 
 def _precise_double_roots(m: Manipulator, tol: float, sphere: int):
@@ -68,49 +68,29 @@ def _precise_double_roots(m: Manipulator, tol: float, sphere: int):
     old = flint.ctx.prec
     flint.ctx.prec = NODE_Z_PREC_BITS
     try:
-        d3, d4, r2 = (flint.arb(float(v)) for v in (m.d3, m.d4, m.r2))
-        root = (((d3 - 1) ** 2 + r2**2) * ((d3 + 1) ** 2 + r2**2)).sqrt()
-        R = d4 * d4 + sphere * root
-        L = d3 * d3 + d4 * d4 + r2 * r2
-        m0 = -R + r2 * r2 + (R + 1 - L) ** 2 / 4
-        m1 = (L - R + 1) * d4 * r2
-        m2 = (L - R - 1) * d4 * d3
-        m3, m4, m5 = 2 * r2 * d3 * d4 * d4, d4 * d4 * (r2 * r2 + 1), d3 * d3 * d4 * d4
-        a0, b, dd, e0 = m5 - m2 + m0, -2 * m3 + 2 * m1, 2 * m3 + 2 * m1, m5 + m2 + m0
-        c0 = -2 * m5 + 4 * m4 + 2 * m0
-        den = b * b - dd * dd
+        R, (a0, b, c0, dd, e0), num, den = _arb_node_equation(m, sphere)
         if 0 in den:
             return None
-        Z = (a0 * dd * dd - e0 * b * b) / den
+        Z = num / den
         if Z < 0 or (R - Z) < 0:
             return None
         if 0 in Z:
             Z = flint.arb(0)
-        a, c, e = a0 + Z, c0 + 2 * Z, e0 + Z
-        scale = max(abs(float(v.mid())) for v in (a, b, c, dd, e)) ** 3
-        if abs(float((4 * a * b * c - b**3 - 8 * a * a * dd).mid())) > NODE_EQUATION_TOL * scale:
+        pair = double_root_pair((a0, b, c0, dd, e0), Z, tol, NODE_EQUATION_TOL,
+                                lambda v: v.sqrt(), mid=lambda v: float(v.mid()))
+        if pair is None:
             return None
-        if 0 in a or 0 in b:
-            return None
-        p, q = b / (2 * a), dd / b
-        disc = p * p - 4 * q
-        if not disc > tol * max(1.0, float((p * p).mid())):
-            return None
-        sq = disc.sqrt()
-        return float(Z.mid()), np.array([float(((-p + sq) / 2).mid()), float(((-p - sq) / 2).mid())])
+        return float(Z.mid()), np.array([float(t.mid()) for t in pair])
     finally:
         flint.ctx.prec = old
 
 
 def _double_roots(m: Manipulator, R: float, tol: float, sphere: int):
     """``Z`` and the two double roots ``t`` of a node on the sphere ``R``, or None."""
-    co0 = quartic_coefficients(m, R, 0.0)  # a, c, e grow with Z: a0 + Z, c0 + 2Z, e0 + Z
-    a0, b, c0, dd, e0 = co0
-    den = b * b - dd * dd
+    (a0, b, c0, dd, e0), num, den = node_equation(m.d3, m.d4, m.r2, R)
     if den == 0.0:
         return None
-    # e b^2 = a d^2 with a = a0 + Z, e = e0 + Z
-    Z = float((a0 * dd * dd - e0 * b * b) / den)
+    Z = float(num / den)
     if Z < -tol * max(1.0, R):
         return None
     if abs(Z) <= tol * max(1.0, R):
@@ -122,17 +102,8 @@ def _double_roots(m: Manipulator, R: float, tol: float, sphere: int):
     Z = max(Z, 0.0)
     if R - Z <= 0.0:
         return None
-    a, c, e = a0 + Z, c0 + 2.0 * Z, e0 + Z
-    scale = max(abs(a), abs(b), abs(c), abs(dd), abs(e)) ** 3
-    if abs(4 * a * b * c - b**3 - 8 * a * a * dd) > NODE_EQUATION_TOL * scale:
-        return None
-    if a == 0.0 or b == 0.0:  # no pair of double roots t^2 + p t + q (p, q undefined)
-        return None
-    p, q = b / (2.0 * a), dd / b
-    disc = p * p - 4.0 * q
-    if disc <= tol * max(1.0, p * p):
-        return None
-    return Z, np.array([(-p + np.sqrt(disc)) / 2.0, (-p - np.sqrt(disc)) / 2.0])
+    pair = double_root_pair((a0, b, c0, dd, e0), Z, tol, NODE_EQUATION_TOL, np.sqrt)
+    return None if pair is None else (Z, np.array(pair))
 
 
 def node_points(m: Manipulator, tol: float = NODE_TOL) -> CuspPoints:
@@ -175,11 +146,8 @@ def node_points(m: Manipulator, tol: float = NODE_TOL) -> CuspPoints:
     if m.r3 != 0.0:
         return offset_features.node_points(m, tol)
     tol = validate_tolerance("tol", tol)
-    d3, d4, r2 = m.d3, m.d4, m.r2
-    root = np.sqrt(((d3 - 1.0) ** 2 + r2**2) * ((d3 + 1.0) ** 2 + r2**2))
     pts, ths = [], []
-    for sphere in (1, -1):
-        R = d4 * d4 + sphere * root
+    for sphere, R in zip((1, -1), node_spheres(m.d3, m.d4, m.r2, np.sqrt)):
         if R <= 0.0:
             continue
         found = _double_roots(m, R, tol, sphere)

@@ -41,7 +41,8 @@ from numpy.typing import ArrayLike
 from . import offset
 from .cusps import CuspPoints
 from .ik import lift_theta2, section_ik
-from .kinematics import Manipulator, quartic_coefficients
+from .kinematics import Manipulator
+from .node_equations import double_root_pair, node_equation, node_spheres
 from .numerics import TWO_PI, UnionFind, wrap
 from .offset import check_offset
 from .tolerances import NODE_EQUATION_TOL, NODE_TOL, NODE_Z_PREC_BITS
@@ -242,19 +243,11 @@ def _node_z_sign(m: Manipulator, sphere: int) -> int:
     flint.ctx.prec = NODE_Z_PREC_BITS
     try:
         d3, d4, r2, r3 = (flint.arb(float(v)) for v in m.params4)
-        root = (((d3 - 1) ** 2 + r2**2) * ((d3 + 1) ** 2 + r2**2)).sqrt()
-        R = d4 * d4 + sphere * root
-        L = d3 * d3 + d4 * d4 + r2 * r2
-        m0 = -R + r2 * r2 + (R + 1 - L) ** 2 / 4
-        m1 = (L - R + 1) * d4 * r2
-        m2 = (L - R - 1) * d4 * d3
-        m3 = 2 * r2 * d3 * d4 * d4
-        m5 = d3 * d3 * d4 * d4
-        a0, b, dd, e0 = m5 - m2 + m0, -2 * m3 + 2 * m1, 2 * m3 + 2 * m1, m5 + m2 + m0
-        den = b * b - dd * dd
+        R = node_spheres(d3, d4, r2, lambda v: v.sqrt())[0 if sphere > 0 else 1]
+        _, num, den = node_equation(d3, d4, r2, R)
         if 0 in den:
             return 0
-        Z = (a0 * dd * dd - e0 * b * b) / den + r3 * r3
+        Z = num / den + r3 * r3
         return 0 if 0 in Z else (1 if Z > 0 else -1)
     finally:
         flint.ctx.prec = old
@@ -288,17 +281,13 @@ def node_points(m: Manipulator, tol: float = NODE_TOL) -> CuspPoints:
     check_offset(m)
     tol = validate_tolerance("tol", tol)
     d3, d4, r2 = m.params
-    paper = Manipulator(d3, d4, r2)
     r3sq = m.r3 * m.r3
-    root = np.sqrt(((d3 - 1.0) ** 2 + r2**2) * ((d3 + 1.0) ** 2 + r2**2))
     pts, ths = [], []
-    for sphere in (1, -1):
-        R0 = d4 * d4 + sphere * root
-        a0, b, c0, dd, e0 = quartic_coefficients(paper, R0, 0.0)
-        den = b * b - dd * dd
+    for sphere, R0 in zip((1, -1), node_spheres(d3, d4, r2, np.sqrt)):
+        co0, num, den = node_equation(d3, d4, r2, R0)
         if den == 0.0:
             continue
-        Z0 = float((a0 * dd * dd - e0 * b * b) / den)
+        Z0 = float(num / den)
         R = R0 + r3sq
         Z = Z0 + r3sq
         if Z < -tol * max(1.0, R) or R0 - Z0 <= 0.0:
@@ -306,17 +295,9 @@ def node_points(m: Manipulator, tol: float = NODE_TOL) -> CuspPoints:
         if abs(Z) <= tol * max(1.0, R) and _node_z_sign(m, sphere) < 0:
             continue  # rounding put a node that does not exist at z = 0
         Z = max(Z, 0.0)
-        a, c, e = a0 + Z0, c0 + 2.0 * Z0, e0 + Z0
-        scale = max(abs(a), abs(b), abs(c), abs(dd), abs(e)) ** 3
-        if abs(4 * a * b * c - b**3 - 8 * a * a * dd) > NODE_EQUATION_TOL * scale:
+        tt = double_root_pair(co0, Z0, tol, NODE_EQUATION_TOL, np.sqrt)
+        if tt is None:
             continue
-        if a == 0.0 or b == 0.0:
-            continue
-        p, q = b / (2.0 * a), dd / b
-        disc = p * p - 4.0 * q
-        if disc <= tol * max(1.0, p * p):
-            continue
-        tt = [(-p + np.sqrt(disc)) / 2.0, (-p - np.sqrt(disc)) / 2.0]
         z = np.sqrt(Z)
         for zs in ([z, -z] if z > 0 else [0.0]):
             pair = []

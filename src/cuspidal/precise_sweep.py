@@ -17,6 +17,7 @@ import numpy as np
 from .float_pieces import Piece, abs_z
 from .ik import exact_n_ik, exact_n_ik_rational
 from .kinematics import Manipulator
+from .node_equations import node_equation, node_spheres
 from .tolerances import (
     CROSS_BISECTIONS,
     MAX_SWAP_PAIRS,
@@ -154,19 +155,12 @@ class PrecisePieces:
         :mod:`cuspidal.nodes` (a level that is no node only adds a slab)."""
         c = self.ctx
         d3, d4, r2 = self.d3, self.d4, self.r2
-        root = c.sqrt(((d3 - 1) ** 2 + r2 * r2) * ((d3 + 1) ** 2 + r2 * r2))
-        L = d3 * d3 + d4 * d4 + r2 * r2
         out = []
-        for sphere in (1, -1):
-            R = d4 * d4 + sphere * root
-            m0 = -R + r2 * r2 + (R + 1 - L) ** 2 / 4
-            m1, m2 = (L - R + 1) * d4 * r2, (L - R - 1) * d4 * d3
-            m3, m5 = 2 * r2 * d3 * d4 * d4, d3 * d3 * d4 * d4
-            a0, b, dd, e0 = m5 - m2 + m0, -2 * m3 + 2 * m1, 2 * m3 + 2 * m1, m5 + m2 + m0
-            den = b * b - dd * dd
+        for R in node_spheres(d3, d4, r2, c.sqrt):
+            _, num, den = node_equation(d3, d4, r2, R)
             if R <= 0 or den == 0:
                 continue
-            Z = (a0 * dd * dd - e0 * b * b) / den
+            Z = num / den
             if 0 < Z < R:
                 out.append(c.sqrt(Z))
         return out

@@ -22,7 +22,7 @@ from collections.abc import Callable
 import flint
 import numpy as np
 
-from .kinematics import Manipulator, fk, jacobian, quartic_coefficients
+from .kinematics import Manipulator, fk, jacobian, quartic_coefficients, quartic_from_terms, quartic_terms
 from .numerics import batch_roots, polish_root, wrap
 from .tolerances import (
     AMBIGUOUS_ROOT_TOL,
@@ -125,11 +125,7 @@ def exact_quartic(m: Manipulator, R: flint.fmpq, Z: flint.fmpq) -> list:
     arithmetic, highest power first (``L = d3^2 + d4^2 + r2^2 + r3^2``)."""
     d3, d4, r2, r3 = (to_fmpq(v) for v in m.params4)
     L = d3 * d3 + d4 * d4 + r2 * r2 + r3 * r3
-    m3, m4, m5 = 2 * r2 * d3 * d4 * d4, d4 * d4 * (r2 * r2 + 1), d3 * d3 * d4 * d4
-    m0 = -(R - Z) + r2 * r2 + (R + 1 - L) ** 2 / 4
-    m1 = (L - R + 1) * d4 * r2
-    m2 = (L - R - 1) * d4 * d3
-    return [m5 - m2 + m0, -2 * m3 + 2 * m1, -2 * m5 + 4 * m4 + 2 * m0, 2 * m3 + 2 * m1, m5 + m2 + m0]
+    return list(quartic_from_terms(*quartic_terms(d3, d4, r2, L, R, Z)))
 
 
 def _real_roots(co: list) -> list:
