@@ -14,9 +14,12 @@ the paper's quartic at ``Z0 = z^2 - r3^2``) all call them.
 """
 from __future__ import annotations
 
-from .kinematics import quartic_from_terms, quartic_terms
+import flint
 
-__all__ = ["node_spheres", "node_equation", "double_root_pair"]
+from .kinematics import Manipulator, quartic_from_terms, quartic_terms
+from .tolerances import NODE_Z_PREC_BITS
+
+__all__ = ["node_spheres", "node_equation", "double_root_pair", "arb_node_equation", "node_z_sign"]
 
 
 def node_spheres(d3, d4, r2, sqrt) -> tuple:
@@ -78,3 +81,34 @@ def double_root_pair(co0: tuple, Z, tol: float, equation_tol: float, sqrt, mid=f
 def _contains_zero(v) -> bool:
     """``v == 0`` for a number, ``0 in v`` for a ball."""
     return (0 in v) if hasattr(v, "rad") else v == 0
+
+
+def arb_node_equation(m: Manipulator, sphere: int) -> tuple:
+    """``(R, quartic at Z = 0, num, den)`` of :func:`node_equation` on the sphere
+    ``sphere`` (+1 or -1), in ``arb`` balls of the exact parameters ``(d3, d4,
+    r2)`` (a float is a dyadic rational), at the caller's precision."""
+    d3, d4, r2 = (flint.arb(float(v)) for v in m.params)
+    R = node_spheres(d3, d4, r2, lambda v: v.sqrt())[0 if sphere > 0 else 1]
+    return (R, *node_equation(d3, d4, r2, R))
+
+
+def node_z_sign(m: Manipulator, sphere: int) -> int:
+    """The sign of ``z^2 = Z + r3^2`` of the node on the sphere ``sphere``, certified.
+
+    :func:`arb_node_equation` at :data:`~cuspidal.tolerances.NODE_Z_PREC_BITS`
+    bits, every operation rounded outwards; 0 if the ball contains 0.  For
+    every ``r3`` (``r3 = 0``: the sign of ``Z``).  Called where the float
+    ``z^2`` is within the clamping band of :data:`~cuspidal.tolerances.NODE_TOL`,
+    whose sign rounding cannot decide (e.g. manipulators of size 1e-4).
+    """
+    old = flint.ctx.prec
+    flint.ctx.prec = NODE_Z_PREC_BITS
+    try:
+        _, _, num, den = arb_node_equation(m, sphere)
+        if 0 in den:
+            return 0
+        r3 = flint.arb(float(m.r3))
+        Z = num / den + r3 * r3
+        return 0 if 0 in Z else (1 if Z > 0 else -1)
+    finally:
+        flint.ctx.prec = old

@@ -16,43 +16,11 @@ from . import offset_features
 from .cusps import CuspPoints
 from .ik import lift_theta2
 from .kinematics import Manipulator, check_manipulator
-from .node_equations import double_root_pair, node_equation, node_spheres
+from .node_equations import arb_node_equation, double_root_pair, node_equation, node_spheres, node_z_sign
 from .tolerances import NODE_EQUATION_TOL, NODE_TOL, NODE_Z_PREC_BITS
 from .validation import validate_tolerance
 
 __all__ = ["node_points"]
-
-
-def _node_z_sign(m: Manipulator, sphere: int) -> int:
-    """Sign of ``Z = z^2`` of the node on the sphere ``R = d4^2 + sphere * root``,
-    certified by interval arithmetic (python-flint ``arb``), or 0 if the ball
-    of ``Z`` contains 0.
-
-    The same formulas as :func:`cuspidal.kinematics.quartic_m` and (4), with
-    the parameters taken exactly (a float is a dyadic rational) and every
-    operation rounded outwards.  Called only where the floating-point ``Z`` is
-    within the clamping band of :data:`~cuspidal.tolerances.NODE_TOL`, whose
-    sign rounding cannot decide (e.g. manipulators of size 1e-4).
-    """
-    old = flint.ctx.prec
-    flint.ctx.prec = NODE_Z_PREC_BITS
-    try:
-        _, num, den = _arb_node_equation(m, sphere)
-        if 0 in den:
-            return 0
-        Z = num / den
-        return 0 if 0 in Z else (1 if Z > 0 else -1)
-    finally:
-        flint.ctx.prec = old
-
-
-def _arb_node_equation(m: Manipulator, sphere: int) -> tuple:
-    """``(R, quartic at Z = 0, num, den)`` of :func:`cuspidal.kinematics.node_equation`
-    on the sphere ``sphere`` in ``arb`` balls of the exact parameters ``(d3, d4,
-    r2)`` (at the caller's precision)."""
-    d3, d4, r2 = (flint.arb(float(v)) for v in (m.d3, m.d4, m.r2))
-    R = node_spheres(d3, d4, r2, lambda v: v.sqrt())[0 if sphere > 0 else 1]
-    return (R, *node_equation(d3, d4, r2, R))
 
 
 def _precise_double_roots(m: Manipulator, tol: float, sphere: int):
@@ -68,7 +36,7 @@ def _precise_double_roots(m: Manipulator, tol: float, sphere: int):
     old = flint.ctx.prec
     flint.ctx.prec = NODE_Z_PREC_BITS
     try:
-        R, (a0, b, c0, dd, e0), num, den = _arb_node_equation(m, sphere)
+        R, (a0, b, c0, dd, e0), num, den = arb_node_equation(m, sphere)
         if 0 in den:
             return None
         Z = num / den
@@ -94,7 +62,7 @@ def _double_roots(m: Manipulator, R: float, tol: float, sphere: int):
     if Z < -tol * max(1.0, R):
         return None
     if abs(Z) <= tol * max(1.0, R):
-        if _node_z_sign(m, sphere) < 0:
+        if node_z_sign(m, sphere) < 0:
             return None  # rounding put a node that does not exist at z = 0
         precise = _precise_double_roots(m, tol, sphere)
         if precise is not None:  # a node next to z = 0, resolved in arb

@@ -34,7 +34,6 @@ to ``R = R0 + r3^2``, ``z^2 = Z0 + r3^2``.
 """
 from __future__ import annotations
 
-import flint
 import numpy as np
 from numpy.typing import ArrayLike
 
@@ -42,10 +41,10 @@ from . import offset
 from .cusps import CuspPoints
 from .ik import lift_theta2, section_ik
 from .kinematics import Manipulator
-from .node_equations import double_root_pair, node_equation, node_spheres
+from .node_equations import double_root_pair, node_equation, node_spheres, node_z_sign
 from .numerics import TWO_PI, UnionFind, wrap
 from .offset import check_offset
-from .tolerances import NODE_EQUATION_TOL, NODE_TOL, NODE_Z_PREC_BITS
+from .tolerances import NODE_EQUATION_TOL, NODE_TOL
 from .validation import real_array, validate_tolerance
 
 __all__ = ["aspect_parts", "aspect_index", "solutions_per_aspect", "node_points"]
@@ -231,28 +230,6 @@ def solutions_per_aspect(m: Manipulator, points: ArrayLike) -> np.ndarray:
     return out[0] if single else out
 
 
-def _node_z_sign(m: Manipulator, sphere: int) -> int:
-    """Sign of ``z^2 = Z0 + r3^2`` of the node on the sphere ``sphere``, certified.
-
-    The computation of :func:`node_points` in interval arithmetic (arb, at
-    :data:`~cuspidal.tolerances.NODE_Z_PREC_BITS` bits) on the exact
-    parameters; 0 if the ball contains 0.  Called only where the float
-    ``z^2`` is within the clamping band of ``tol``.
-    """
-    old = flint.ctx.prec
-    flint.ctx.prec = NODE_Z_PREC_BITS
-    try:
-        d3, d4, r2, r3 = (flint.arb(float(v)) for v in m.params4)
-        R = node_spheres(d3, d4, r2, lambda v: v.sqrt())[0 if sphere > 0 else 1]
-        _, num, den = node_equation(d3, d4, r2, R)
-        if 0 in den:
-            return 0
-        Z = num / den + r3 * r3
-        return 0 if 0 in Z else (1 if Z > 0 else -1)
-    finally:
-        flint.ctx.prec = old
-
-
 def node_points(m: Manipulator, tol: float = NODE_TOL) -> CuspPoints:
     """Nodes of the critical curves of ``m`` (``r3 != 0``): two distinct real double roots.
 
@@ -292,7 +269,7 @@ def node_points(m: Manipulator, tol: float = NODE_TOL) -> CuspPoints:
         Z = Z0 + r3sq
         if Z < -tol * max(1.0, R) or R0 - Z0 <= 0.0:
             continue
-        if abs(Z) <= tol * max(1.0, R) and _node_z_sign(m, sphere) < 0:
+        if abs(Z) <= tol * max(1.0, R) and node_z_sign(m, sphere) < 0:
             continue  # rounding put a node that does not exist at z = 0
         Z = max(Z, 0.0)
         tt = double_root_pair(co0, Z0, tol, NODE_EQUATION_TOL, np.sqrt)
