@@ -28,7 +28,6 @@ from numpy.typing import ArrayLike
 
 from .kinematics import Manipulator
 from .offset import check_offset
-from .validation import real_array
 
 __all__ = ["lift_theta2", "lift_root", "reach_squared"]
 
@@ -46,15 +45,6 @@ def reach_squared(m: Manipulator) -> float:
     """
     check_offset(m)
     return (1.0 + float(np.hypot(m.d3 + m.d4, m.r3))) ** 2 + (m.r2 + m.d4) ** 2
-
-
-def _section(rho: object, z: object) -> tuple[np.ndarray, np.ndarray]:
-    rho = real_array("rho", rho)
-    z = real_array("z", z)
-    try:
-        return tuple(np.broadcast_arrays(rho, z))
-    except ValueError as exc:
-        raise ValueError(f"rho and z must broadcast; got shapes {rho.shape}, {z.shape}") from exc
 
 
 def lift_theta2(m: Manipulator, theta3: ArrayLike, R: ArrayLike, z: ArrayLike) -> tuple:
