@@ -209,3 +209,46 @@ def test_committed_degenerate_columns_agree_with_the_catalogue():
 def test_docstring_examples(name):
     res = doctest.testmod(importlib.import_module(name), optionflags=doctest.NORMALIZE_WHITESPACE)
     assert res.attempted > 0 and res.failed == 0
+
+
+# --- the book's notation ---------------------------------------------------------
+def _tex_equation(tex: str):
+    """``lhs = rhs`` of a plain polynomial equation in TeX, as sympy ``lhs - rhs``."""
+    from sympy.parsing.sympy_parser import implicit_multiplication_application, parse_expr, standard_transformations
+
+    text = (tex.replace(r"\,", " ").replace("^", "**").replace("d_3", "d3").replace("d_4", "d4")
+            .replace("r_2", "r2"))
+    lhs, rhs = text.split("=")
+    tr = standard_transformations + (implicit_multiplication_application,)
+    loc = {"d3": D3, "d4": D4, "r2": R2}
+    return parse_expr(lhs, local_dict=loc, transformations=tr) - parse_expr(rhs, local_dict=loc,
+                                                                             transformations=tr)
+
+
+def test_every_surface_has_one_name_of_the_books_notation():
+    """One symbol per surface, none repeated; readings free of code names."""
+    import re
+
+    syms = [s.symbol for s in surfaces.CATALOGUE]
+    assert all(syms) and len(set(syms)) == len(syms)
+    for s in surfaces.CATALOGUE:
+        assert s.equation and s.reading
+        prose = re.sub(r"\$[^$]*\$", "", s.reading)       # the words, without the mathematics
+        assert not re.search(r"[A-Za-z0-9]_[A-Za-z0-9]", prose), (s.name, prose)
+        assert surfaces.symbol(s.name) == s.symbol
+        for alias in s.aliases:
+            assert surfaces.symbol(alias) == s.symbol
+    assert surfaces.symbol("cusp_on_z0_minus", "html") == "G<sub>−</sub>"
+    assert [r[0] for r in surfaces.notation(("genericity",))] == ["G_0"]
+    with pytest.raises(ValueError, match="fmt"):
+        surfaces.symbol("A_zero", "latex")
+
+
+@pytest.mark.parametrize("name", ["lead_S", "cusp_on_z0_minus", "cusp_on_z0_plus", "A_zero",
+                                  "lc_d4(cusp_on_z0_minus)", "res_d4(cusp_on_z0_minus,A_zero)",
+                                  "2*d3**2 - 3", "2*d3 - 3", "d4_eq_d3", "nodes_on_z0"])
+def test_the_displayed_equation_is_the_catalogue_polynomial(name):
+    """Independent route: the TeX the reader sees, parsed, is the polynomial up to a factor."""
+    s = surfaces.surface(name)
+    ratio = sp.cancel(_tex_equation(s.equation) / s.polynomial)
+    assert ratio.is_number and ratio != 0, (name, ratio)

@@ -35,6 +35,7 @@ name, an alias or a label.
 """
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from fractions import Fraction
 from functools import lru_cache
@@ -50,6 +51,8 @@ __all__ = [
     "DEGENERACY_ROLES",
     "surface",
     "names",
+    "symbol",
+    "notation",
     "surface_distances",
     "nearest_surface",
 ]
@@ -85,6 +88,14 @@ class Surface:
         The text :func:`cuspidal.classify` reports for a manipulator on it.
     aliases : tuple of str
         Other names of the same polynomial (possibly of the opposite sign).
+    symbol : str
+        Its name in the book's notation, as TeX (``G_-``, ``\\Delta_S``): the
+        one name that prose, captions, legends, tables and the explorer use
+        (:func:`symbol`, :func:`notation`).
+    equation : str
+        ``p = 0`` as the reader reads it, TeX.
+    reading : str
+        What happens across it, for the reader (TeX in ``$...$``, no code names).
     """
 
     name: str
@@ -95,6 +106,9 @@ class Surface:
     levels: tuple[int, ...]
     label: str
     aliases: tuple[str, ...] = ()
+    symbol: str = ""
+    equation: str = ""
+    reading: str = ""
 
     def value(self, d3, d4, r2):
         """``p(d3, d4, r2)``: a float, an array for array arguments (broadcast),
@@ -159,8 +173,54 @@ def _evaluate(fun, d3, d4, r2):
 
 
 def _entry(name, levels, role, poly, meaning, label=None, aliases=(), paper_name=None) -> Surface:
+    symbol, equation, reading = _NOTATION[name]
     return Surface(name, paper_name, meaning, sp.sympify(poly, locals=_LOCALS), role,
-                   tuple(levels), label or name, tuple(aliases))
+                   tuple(levels), label or name, tuple(aliases), symbol, equation, reading)
+
+
+#: The book's notation of every surface: ``name -> (symbol, equation, reading)``
+#: (TeX).  The level-2 curves and the zone planes are those of the
+#: Problem-formulation chapter (``c_1 .. c_6``).
+_NOTATION = {
+    "lead_S": (r"\mathrm{lead}_S", r"d_4\,(r_2^2 + 1) = d_3",
+               r"the leading coefficient of the cusp sextic $S(t)$ vanishes: a root escapes to "
+               r"$\theta_3 = \pi$ (an artefact of $t = \tan(\theta_3/2)$; the number of cusps does "
+               r"not change)"),
+    "cusp_on_z0_minus": ("G_-", r"(d_4^2 - d_3^2)(1 - d_3)^2 = r_2^2 d_3^2",
+                         r"a cusp reaches $z = 0$ with $\cos\theta_2 = -1$, where the singular lines "
+                         r"$F_1 = 0$ are tangent to the curves $F_2 = 0$ at $\theta_2 = \pi$"),
+    "cusp_on_z0_plus": ("G_+", r"(d_4^2 - d_3^2)(1 + d_3)^2 = r_2^2 d_3^2",
+                        r"a cusp reaches $z = 0$ with $\cos\theta_2 = +1$, where the singular lines "
+                        r"$F_1 = 0$ are tangent to the curves $F_2 = 0$ at $\theta_2 = 0$"),
+    "A_zero": ("A_0", r"d_3^2 - d_4^2 + r_2^2 = 0",
+               r"the paper's first surface: a cusp has $d_3 + d_4\cos\theta_3 = 0$, where it meets "
+               r"the image of a singular line (the number of cusps does not change)"),
+    "disc_S": (r"\Delta_S", r"\Delta_S(d_3, d_4, r_2) = 0",
+               r"the octic factor of the discriminant of $S(t)$, the paper's second surface: two "
+               r"cusps merge (on one of its two branches in $d_4$)"),
+    "lc_d4(cusp_on_z0_minus)": ("c_1", r"d_3 = 1",
+                                r"the coefficient of $d_4^2$ in $G_-$ vanishes: a zone boundary"),
+    "disc_d4(disc_S)": ("c_2", r"\operatorname{disc}_{d_4}\Delta_S = 0",
+                        r"two $d_4$-sections of $\Delta_S$ meet (its fold)"),
+    "res_d4(lead_S,disc_S)": ("c_3", r"\operatorname{res}_{d_4}(\mathrm{lead}_S, \Delta_S) = 0",
+                              r"$\mathrm{lead}_S$ meets $\Delta_S$"),
+    "res_d4(cusp_on_z0_plus,disc_S)": ("c_4", r"\operatorname{res}_{d_4}(G_+, \Delta_S) = 0",
+                                       r"$G_+$ meets $\Delta_S$"),
+    "res_d4(cusp_on_z0_minus,A_zero)": ("c_5", r"d_3 = 1/2",
+                                        r"$G_-$ meets $A_0$: a zone boundary"),
+    "res_d4(cusp_on_z0_minus,disc_S)": ("c_6", r"\operatorname{res}_{d_4}(G_-, \Delta_S) = 0",
+                                        r"$G_-$ meets $\Delta_S$"),
+    "2*d3**2 - 3": (r"d_3 = \sqrt{3/2}", r"2 d_3^2 = 3",
+                    r"the number of $r_2$-sections of the level-2 curves changes: a zone boundary"),
+    "2*d3 - 3": (r"d_3 = 3/2", r"2 d_3 = 3",
+                 r"the number of $r_2$-sections of the level-2 curves changes: a zone boundary"),
+    "d4_eq_d3": ("G_0", r"d_4 = d_3",
+                 r"the singular lines $d_3 + d_4\cos\theta_3 = 0$ appear (for $d_4 > d_3$): "
+                 r"genericity and the aspects may change; not a surface of the CAD"),
+    "nodes_on_z0": ("N_0", r"r_2^2 d_4^2 = (d_4^2 - 1)(d_4^2 - d_3^2)",
+                    r"a pair of nodes of the critical curves meets at $z = 0$ and disappears: the "
+                    r"number of nodes and the void change; not a surface of the CAD"),
+}
 
 
 _TANGENCY_MINUS = "(d4^2 - d3^2)(1 - d3)^2 = r2^2 d3^2"
@@ -264,6 +324,53 @@ def surface(name: str) -> Surface:
         return _LOOKUP[name]
     except KeyError:
         raise KeyError(f"no surface {name!r}; the catalogue has {', '.join(_BY_NAME)}") from None
+
+
+def symbol(name: str, fmt: str = "tex") -> str:
+    """The book's name of the surface ``name`` (a name, an alias or a label).
+
+    Parameters
+    ----------
+    name : str
+    fmt : {"tex", "math", "html"}
+        TeX (``G_-``), TeX in ``$...$`` (for matplotlib and MyST), or HTML
+        (``G<sub>−</sub>``, for the explorer's page).
+
+    Examples
+    --------
+    >>> symbol("cusp_on_z0_minus"), symbol("disc_S", "math"), symbol("A_zero", "html")
+    ('G_-', '$\\\\Delta_S$', 'A<sub>0</sub>')
+    """
+    tex = surface(name).symbol
+    if fmt == "tex":
+        return tex
+    if fmt == "math":
+        return f"${tex}$"
+    if fmt == "html":
+        return _html(tex)
+    raise ValueError(f"fmt must be 'tex', 'math' or 'html'; got {fmt!r}")
+
+
+_HTML = {r"\mathrm{lead}": "lead", r"\Delta": "Δ", r"\sqrt{3/2}": "√(3/2)", "-": "−"}
+
+
+def _html(tex: str) -> str:
+    """TeX of :data:`_NOTATION`'s symbols as HTML: ``X_y`` -> ``X<sub>y</sub>``."""
+    for k, v in _HTML.items():
+        tex = tex.replace(k, v)
+    return re.sub(r"_(\S)", r"<sub>\1</sub>", tex)
+
+
+def notation(roles: tuple[str, ...] | None = None) -> tuple[tuple[str, str, str], ...]:
+    """The rows ``(symbol, equation, reading)`` of the book's notation table (TeX),
+    one per surface of ``roles`` (all if None), in catalogue order.
+
+    Examples
+    --------
+    >>> notation(("genericity",))[0][:2]
+    ('G_0', 'd_4 = d_3')
+    """
+    return tuple((s.symbol, s.equation, s.reading) for s in _select(roles))
 
 
 def names(roles: tuple[str, ...] | None = None) -> tuple[str, ...]:
