@@ -264,6 +264,9 @@ MAX_SWAP_PAIRS = 2000
 #: Entries of :func:`cuspidal.count_cusps` processed at once (not a tolerance:
 #: a memory bound; the Sturm chains of one chunk take about 40 MB).
 COUNT_CHUNK = 65536
+#: Points :func:`cuspidal.cad.locate_cells` locates at once (not a tolerance: a
+#: memory bound; the pairwise root distances of one chunk take about 5 MB).
+LOCATE_CHUNK = 8192
 
 
 # --- separating surfaces, CAD, degeneracy --------------------------------------
@@ -291,6 +294,17 @@ OFFSET_CUSP_LEVEL_TOL = 1e-10
 #: points are exact); the roots are of order 1, so this gives about 13 correct
 #: digits, more than the 12 significant digits ``data/cells.csv`` prints.
 ROOT_VALUE_WIDTH = Fraction(1, 10**13)
+
+#: :func:`cuspidal.cad.locate_cells` bounds the rounding errors of its float
+#: roots a priori (Higham's ``gamma_k = k u / (1 - k u)`` for ``k`` roundings:
+#: the coefficients of the CAD's polynomials evaluated at the point, Horner's
+#: rule at a complex root, the product of Smith's inclusion radius) and
+#: multiplies each bound by this factor: the bounds are themselves computed in
+#: doubles (relative errors below ``100 u``, ``u = 2^-53``), so doubling them
+#: keeps them upper bounds with room to spare.  A point whose roots the bound
+#: does not separate goes to the exact :func:`cuspidal.cad.locate_cell`: the
+#: factor costs speed (more fallbacks), never a wrong label.
+LOCATE_ERROR_INFLATION = 2.0
 
 #: Bisections of a ``d3``-interval tried by the sign certificate of a spurious
 #: irrational critical value before giving up (the interval is then not

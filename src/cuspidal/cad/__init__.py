@@ -39,6 +39,9 @@
 3. **Cells** (:func:`cells`, :func:`locate_cell`, module :mod:`.locate`):
    labels ``(i, j, k)``, 1-based, ``i`` the ``d3`` zone, ``j`` the ``r2``
    cell in it, ``k`` the ``d4`` cell over it, all in increasing order.
+   :func:`locate_cells` (module :mod:`.locate_many`) gives the same labels
+   for arrays of points: float roots with certified inclusion disks, and
+   :func:`locate_cell` where they do not decide.
 
 4. **Cut cells** (:func:`cut_cells`, :func:`split_cells`, module
    :mod:`.refine`): the cells that a surface outside the CAD (``d4 = d3``,
@@ -59,11 +62,13 @@ from .decomposition import (
     separating_surfaces,
 )
 from .locate import OnBoundaryError, locate_cell
+from .locate_many import BOUNDARY_LABEL, locate_cells
 from .projection import Factor, elimination
 from .refine import PROPERTY_SURFACES, RefinedCell, cut_cells, refined_cells, split_cells
 from .roots import Root, simplest_between
 
 __all__ = [
+    "BOUNDARY_LABEL",
     "CAD",
     "Cell",
     "CriticalValue",
@@ -79,6 +84,7 @@ __all__ = [
     "d4_sections",
     "elimination",
     "locate_cell",
+    "locate_cells",
     "other_surfaces",
     "r2_sections",
     "refined_cells",
