@@ -46,8 +46,17 @@ def test_labels_agree_with_locate_cell():
 
 
 def test_label_zero_on_a_surface():
-    # (0.2, 0.9, 0.25) lies on cusp_on_z0_plus: the polynomial is -9 (4 d4 - 1)(4 d4 + 1) / 100 there
-    assert tuple(da.label_points([[0.2, 0.9, 0.25]])[0]) == (0, 0, 0)
+    # (0.75, 1, 1.25) lies on A_zero (d4^2 = d3^2 + r2^2), (0.625, 0.5, 0.5) on lead_S
+    # (d4 (1 + r2^2) = d3), d3 = 1.5 is a zone boundary: exactly, in doubles
+    labels = da.label_points([[0.75, 1.0, 1.25], [0.625, 0.5, 0.5], [1.5, 0.55, 1.3]])
+    assert labels.tolist() == [[0, 0, 0]] * 3
+
+
+def test_label_next_to_a_surface_is_exact():
+    # the rationals (1/5, 9/10, 1/4) lie on cusp_on_z0_plus (its polynomial is -9 (4 d4 - 1)(4 d4 + 1)
+    # / 100 there); the doubles 0.2 and 0.9 are not those rationals: the point is in an open cell
+    exact = cad.locate_cell(d3=0.2, d4=0.25, r2=0.9)
+    assert tuple(da.label_points([[0.2, 0.9, 0.25]])[0]) == exact
 
 
 def test_tiny_atlas_through_dask_resumes_and_matches_classify(tmp_path):

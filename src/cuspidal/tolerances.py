@@ -320,8 +320,9 @@ BOX_BISECTION_DEPTH = 8
 SIDE_DISTANCES = (1e-3, 3e-4, 3e-3, 1e-4, 1e-2)
 
 # --- studies (cell sweep, atlas, comparisons, tables) -----------------------------
-#: (dense atlas) A grid point closer than this to a root of a CAD polynomial (relative to
-#: the coordinate) is labelled 0: float roots cannot tell its side.
+#: (explorer slices) A ``d4`` sample closer than this to a float root of a CAD
+#: polynomial is dropped: float roots cannot tell its side.  (The dense atlas's
+#: labels no longer use it: they are exact, :func:`cuspidal.cad.locate_cells`.)
 LABEL_GAP = 1e-9
 
 #: (dense atlas) Relative size of the imaginary part below which a root of a CAD

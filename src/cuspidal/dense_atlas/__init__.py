@@ -26,12 +26,11 @@ Every point is classified inside its own ``try``: :class:`UnresolvedError`
 (the region sweep could not resolve a point very near a separating surface)
 and any other exception become a ``status`` column, never a crash.
 
-Each row also carries the CAD cell ``(i, j, k)`` of the point.  The labels are
-found column by column (one ``(d3, r2)`` column of the grid at a time) by the
-numerical roots of the CAD's polynomials, read from
-``data/atlas_surfaces.json``; a point closer than :data:`LABEL_GAP` to one of
-those roots gets label 0 (on a boundary).  ``tests/test_dense_atlas.py``
-checks the labels against the exact :func:`cuspidal.cad.locate_cell`.
+Each row also carries the CAD cell ``(i, j, k)`` of the point, exactly:
+:func:`cuspidal.cad.locate_cells` (float roots with certified error bounds,
+the exact :func:`cuspidal.cad.locate_cell` near a boundary); a point on a
+cell boundary gets label 0.  ``tests/test_dense_atlas.py`` checks the labels
+against :func:`cuspidal.cad.locate_cell`.
 
 The package's modules: :mod:`~cuspidal.dense_atlas.grid` (the box, the grid,
 its chunks), :mod:`~cuspidal.dense_atlas.labels` (CAD cell labels),

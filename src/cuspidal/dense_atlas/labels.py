@@ -1,8 +1,11 @@
-"""CAD cell labels of grid points, from the CAD's polynomials (``data/atlas_surfaces.json``).
+"""CAD cell labels of grid points, and the CAD's polynomials in floats (``data/atlas_surfaces.json``).
 
-The labels are found column by column (one ``(d3, r2)`` column of the grid at
-a time) by the numerical roots of the CAD's polynomials; a point closer than
-:data:`LABEL_GAP` to one of those roots gets label 0 (on a boundary).
+:func:`label_points` labels the points by :func:`cuspidal.cad.locate_cells`
+(float roots with certified error bounds, the exact
+:func:`cuspidal.cad.locate_cell` near a boundary): the labels are exact, a
+point on a cell boundary gets label 0.  :func:`load_surfaces` and
+:func:`positive_real_roots` give the CAD's polynomials and their roots in
+floats (for the explorer's slices).
 """
 from __future__ import annotations
 
@@ -12,6 +15,7 @@ import json
 import numpy as np
 
 from .. import paths
+from ..cad import locate_cells
 from ..tolerances import IMAG_TOL, LABEL_GAP
 
 __all__ = ["LABEL_GAP", "load_surfaces", "positive_real_roots", "label_points"]
@@ -62,30 +66,16 @@ def positive_real_roots(coeff_sets, args) -> np.ndarray:
     return np.unique(np.array(roots, dtype=float))
 
 
-def _rank(roots: np.ndarray, v: float) -> int:
-    if roots.size and np.min(np.abs(roots - v)) <= LABEL_GAP * max(1.0, abs(v)):
-        return 0
-    return 1 + int(np.sum(roots < v))
-
-
 def label_points(points) -> np.ndarray:
     """CAD labels ``(i, j, k)`` of rows ``(d3, r2, d4)``; 0 where a point is on a boundary.
 
     ``i`` counts the zones below ``d3``, ``j`` the positive roots in ``r2`` of
     the CAD's level-2 polynomials at ``d3``, ``k`` those in ``d4`` of its
-    level-3 polynomials at ``(d3, r2)`` (each plus one); roots are computed
-    once per distinct ``d3`` and per distinct ``(d3, r2)``.
+    level-3 polynomials at ``(d3, r2)`` (each plus one), exactly:
+    :func:`cuspidal.cad.locate_cells` with ``on_boundary="mark"`` (whose
+    boundary row is ``(0, 0, 0)``; roots
+    computed once per distinct ``d3`` and per distinct ``(d3, r2)``).
     """
     pts = np.asarray(points, dtype=float).reshape(-1, 3)
-    zones, lvl2, lvl3 = load_surfaces()
-    out = np.zeros((len(pts), 3), dtype=np.int8)
-    c2: dict = {}
-    c3: dict = {}
-    for n, (d3, r2, d4) in enumerate(pts):
-        if d3 not in c2:
-            c2[d3] = positive_real_roots(lvl2, (d3,))
-        if (d3, r2) not in c3:
-            c3[(d3, r2)] = positive_real_roots(lvl3, (d3, r2))
-        lab = (_rank(zones, d3), _rank(c2[d3], r2), _rank(c3[(d3, r2)], d4))
-        out[n] = (0, 0, 0) if 0 in lab else lab
-    return out
+    labels = locate_cells(d3=pts[:, 0], r2=pts[:, 1], d4=pts[:, 2], on_boundary="mark")
+    return labels.astype(np.int8)
