@@ -41,7 +41,7 @@ def test_figure_needs_named_executed_cell(tree):
     by = {r["artefact"]: r for r in status.reproduction_status(tree)}
     assert by["Figure 1"]["status"] == status.DONE
     assert by["Figure 2"]["status"] == status.PARTIAL
-    assert by["Figure 2"]["detail"] == "0/1 figure(s)"
+    assert by["Figure 2"]["detail"] == "no figure yet"
 
 
 def test_tables_agreement_counted(tree):
@@ -63,7 +63,8 @@ def test_tables_agreement_counted(tree):
     _write_csv(tree / "data" / "classification.csv", computed)
     by = {r["artefact"]: r for r in status.reproduction_status(tree)}
     assert by["Table 1"]["detail"] == "1/2 cells agree with the paper"
-    assert by["Table 1"]["status"] == status.DONE
+    # recomputed in full, but the paper is wrong in one cell: not "reproduced"
+    assert by["Table 1"]["status"] == status.CORRECTED
     assert by["Table 2"]["detail"] == "0/1 cells agree with the paper, 1 not computed"
     assert by["Table 2"]["status"] == status.PARTIAL
     assert by["Table 3"]["detail"] == "0/0 cells agree with the paper"
@@ -73,24 +74,24 @@ def test_missing_data_file_reported(tree):
     (tree / "book" / "05_examples.ipynb").write_text('{"cells": []}')
     by = {r["artefact"]: r for r in status.reproduction_status(tree)}
     assert by["Table 4"]["status"] == status.PARTIAL
-    assert "missing data/table4.csv" in by["Table 4"]["detail"]
+    assert by["Table 4"]["detail"] == "data not computed yet"
     _write_csv(tree / "data" / "table4.csv", [{"fig": "a"}, {"fig": "b"}])
     by = {r["artefact"]: r for r in status.reproduction_status(tree)}
-    assert by["Table 4"]["detail"] == "2 rows in data/table4.csv (paper: 8)"
+    assert by["Table 4"]["detail"] == "2 rows computed (paper: 8)"
 
 
 def test_repository_status_runs(repo_root):
     rows = status.reproduction_status()
     assert len(rows) == len(status.ARTEFACTS)
-    assert {r["status"] for r in rows} <= {status.NOT_YET, status.PARTIAL, status.DONE}
+    assert {r["status"] for r in rows} <= {status.NOT_YET, status.PARTIAL, status.DONE, status.CORRECTED}
 
 
 def test_homogeneity_counts_distinct_cells(tree):
     (tree / "book" / "04_analysis.ipynb").write_text('{"cells": []}')
     _write_csv(tree / "data" / "split_cells.csv",
                [{"i": 1, "j": 1, "k": 4, "surface": "d4_eq_d3"},
-                {"i": 1, "j": 1, "k": 4, "surface": "other"},
+                {"i": 1, "j": 1, "k": 4, "surface": "nodes_on_z0"},
                 {"i": 2, "j": 3, "k": 3, "surface": "d4_eq_d3"}])
     row = {r["artefact"]: r for r in status.reproduction_status(tree)}["Homogeneity"]
     assert row["status"] == status.DONE
-    assert row["detail"].startswith("2 cells cut, exact: 2 by d4_eq_d3, 1 by other")
+    assert row["detail"] == "2 cells cut, exact: 2 by $G_0$, 1 by $N_0$"

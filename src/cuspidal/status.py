@@ -26,6 +26,7 @@ from pathlib import Path
 
 from . import paths, tables
 from .comparison import COMPARED, compare_tables
+from .surfaces import symbol
 
 __all__ = [
     "Artefact",
@@ -69,7 +70,7 @@ ARTEFACTS: tuple[Artefact, ...] = (
              figure_prefixes=("fig-3",),
              description="the manipulator, its frames and parameters"),
     Artefact("Equations (2)-(4)", "03_problem_formulation", "Problem formulation",
-             description="direct kinematics, IK equation, quartic in tan(theta3/2)"),
+             description=r"direct kinematics, IK equation, quartic in $\tan(\theta_3/2)$"),
     Artefact("Figure 4", "03_problem_formulation", "Problem formulation",
              data_files=("cells.csv",), figure_prefixes=("fig-4",), expected_rows=105,
              description="CAD projection of parameter space (105 cells)"),
@@ -101,16 +102,20 @@ ARTEFACTS: tuple[Artefact, ...] = (
              description="domains of constant cusps, nodes and void"),
     Artefact("Design criteria (Baili's thesis 2004)", "09_after_the_paper", "After the paper",
              figure_prefixes=("fig-later-design",),
-             description="share with four solutions, conditioning, over the (r2, d4) plane"),
+             description=r"share with four solutions, conditioning, over the $(r_2, d_4)$ plane"),
     # the paper's future work (issue 14)
-    Artefact("Future work: r3 != 0 (Section 5)", "10_relaxing_r3", "Relaxing r3",
+    Artefact(r"Future work: $r_3 \neq 0$ (Section 6)", "10_relaxing_r3", r"Relaxing $r_3$",
              figure_prefixes=("fig-r3-cusps-r2", "fig-r3-cusps-d3", "fig-r3-types"),
-             description="the family with the offset r3: derivations, symmetries, cusp maps, cells"),
+             description=r"the family with the offset $r_3$: derivations, symmetries, cusp maps, "
+                         "cells"),
 )
 
 NOT_YET = "not yet reproduced"
 PARTIAL = "in progress"
 DONE = "reproduced"
+#: A table recomputed in full that disagrees with the paper in some cells (the
+#: errata of chapter 6 say which and why): not "reproduced".
+CORRECTED = "recomputed, with errata"
 
 
 def read_rows(path: Path) -> list[dict[str, str]]:
@@ -146,14 +151,16 @@ def artefact_status(art: Artefact, root: Path | None = None) -> dict[str, str]:
         return {**row, "status": NOT_YET, "detail": "chapter not written yet"}
     missing_files = [f for f in art.data_files if not (data / f).is_file()]
     details: list[str] = []
-    complete = True
+    complete, corrected = True, False
     if art.figure_prefixes:
         names = _figure_names(nb)
         found = [p for p in art.figure_prefixes if any(n.startswith(p) for n in names)]
-        details.append(f"{len(found)}/{len(art.figure_prefixes)} figure(s)")
+        n_fig = len(art.figure_prefixes)
+        details.append(f"{len(found)} of {n_fig} figures" if n_fig > 1 else
+                       ("the figure" if found else "no figure yet"))
         complete &= len(found) == len(art.figure_prefixes)
     if missing_files:
-        details.append("missing data/" + ", data/".join(missing_files))
+        details.append("data not computed yet")
         complete = False
     elif art.n_cusps is not None:
         counts = compare_tables(read_rows(data / art.data_files[0]),
@@ -161,21 +168,22 @@ def artefact_status(art: Artefact, root: Path | None = None) -> dict[str, str]:
         details.append(f"{counts['agree']}/{counts['cells']} cells agree with the paper"
                        + (f", {counts['missing']} not computed" if counts["missing"] else ""))
         complete &= counts["cells"] > 0 and counts["missing"] == 0
+        corrected = counts["agree"] < counts["cells"]
     elif art.counts_cells:
         rows = read_rows(data / art.data_files[0])
         n = len({(r["i"], r["j"], r["k"]) for r in rows})
         per = {}
         for r in rows:
             per.setdefault(r["surface"], set()).add((r["i"], r["j"], r["k"]))
-        by = ", ".join(f"{len(c)} by {name}" for name, c in per.items()) or "no surface"
-        details.append(f"{n} cells cut, exact: {by} (data/{art.data_files[0]})")
+        by = ", ".join(f"{len(c)} by {symbol(name, 'math')}" for name, c in per.items()) or "no surface"
+        details.append(f"{n} cells cut, exact: {by}")
     elif art.data_files:
         n = len(read_rows(data / art.data_files[0]))
-        details.append(f"{n} rows in data/{art.data_files[0]}"
-                       + (f" (paper: {art.expected_rows})" if art.expected_rows else ""))
+        what = "cells" if art.data_files[0] == "cells.csv" else "rows"
+        details.append(f"{n} {what} computed" + (f" (paper: {art.expected_rows})" if art.expected_rows else ""))
     if not details:
         details.append("chapter present")
-    status = DONE if complete else PARTIAL
+    status = (CORRECTED if corrected else DONE) if complete else PARTIAL
     return {**row, "status": status, "detail": "; ".join(details)}
 
 
