@@ -90,7 +90,12 @@ def test_check_claims_counts_counterexamples():
     assert res["S4-non-cuspidal-binary"]["example"].startswith("d3=0.5, r2=0.5, d4=0.5: 0 cusps, quaternary")
     assert res["S4-one-class"]["verdict"] == "fails"
     assert res["S4-2cusps"]["verdict"] == "vacuous"
-    assert res["S6-binary"]["verdict"] == "holds"
+    # the one binary row has 2 aspects: "can have 2 or 4 aspects" holds only in part
+    assert res["S6-binary"]["verdict"] == "holds in part"
+    assert res["S6-binary"]["not_seen"] == "4 aspects"
+    both = [_row(), _row(k=2, n_aspects=4, n_aspects_merged=4)]
+    res = {r["key"]: r for r in comparison.check_claims(both)}
+    assert res["S6-binary"]["verdict"] == "holds" and res["S6-binary"]["not_seen"] == ""
     with pytest.raises(ValueError, match="aspect_col"):
         comparison.check_claims([], aspect_col="aspects")
 

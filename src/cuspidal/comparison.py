@@ -209,6 +209,9 @@ class Claim:
     Both are functions of the properties of a row (:func:`check_claims`):
     ``nc`` cusps, ``nik`` maximal number of IK solutions, ``gen`` generic,
     ``asp`` aspects (in the column chosen), ``hom`` homotopy class.
+    ``alternatives`` are the cases the claim says occur ("can have 2 or 4
+    aspects"), as ``(name, test)`` pairs: a claim whose conclusion never fails
+    but one of whose alternatives never occurs *holds in part*.
     """
 
     key: str
@@ -216,6 +219,7 @@ class Claim:
     text: str
     premise: Callable[[dict], bool]
     conclusion: Callable[[dict], bool]
+    alternatives: tuple[tuple[str, Callable[[dict], bool]], ...] = ()
 
 
 def _v(r: dict, aspect_col: str) -> dict:
@@ -228,7 +232,8 @@ def _v(r: dict, aspect_col: str) -> dict:
 CLAIMS: tuple[Claim, ...] = (
     Claim("S4-0cusps", "4", "All non-cuspidal manipulators (0 cusp points) are binary and generic; "
           "they may have 2 or 4 aspects",
-          lambda v: v["nc"] == 0, lambda v: v["nik"] == 2 and v["gen"] and v["asp"] in (2, 4)),
+          lambda v: v["nc"] == 0, lambda v: v["nik"] == 2 and v["gen"] and v["asp"] in (2, 4),
+          (("2 aspects", lambda v: v["asp"] == 2), ("4 aspects", lambda v: v["asp"] == 4))),
     Claim("S4-2cusps", "4", "All manipulators having two cusp points are quaternary, non-generic "
           "and have 4 aspects",
           lambda v: v["nc"] == 2, lambda v: v["nik"] == 4 and not v["gen"] and v["asp"] == 4),
@@ -236,19 +241,22 @@ CLAIMS: tuple[Claim, ...] = (
           "with homotopy class 2(1,0) and 2 aspects, or non-generic with 4 aspects",
           lambda v: v["nc"] == 4,
           lambda v: v["nik"] == 4 and ((v["gen"] and v["hom"] == "2(1,0)" and v["asp"] == 2)
-                                       or (not v["gen"] and v["asp"] == 4))),
+                                       or (not v["gen"] and v["asp"] == 4)),
+          (("generic", lambda v: v["gen"]), ("non-generic", lambda v: not v["gen"]))),
     Claim("S4-one-class", "4", "Only one homotopy class, 2(1,0), is found among the eight possible",
           lambda v: v["gen"] and v["nik"] == 4, lambda v: v["hom"] == "2(1,0)"),
     Claim("S6-binary", "6", "All binary manipulators are generic and non-cuspidal and can have "
           "2 or 4 aspects",
-          lambda v: v["nik"] == 2, lambda v: v["gen"] and v["nc"] == 0 and v["asp"] in (2, 4)),
+          lambda v: v["nik"] == 2, lambda v: v["gen"] and v["nc"] == 0 and v["asp"] in (2, 4),
+          (("2 aspects", lambda v: v["asp"] == 2), ("4 aspects", lambda v: v["asp"] == 4))),
     Claim("S6-quaternary-non-generic", "6", "All quaternary non-generic manipulators are cuspidal, "
           "have 4 aspects and can have 2 or 4 cusp points",
-          lambda v: v["nik"] == 4 and not v["gen"], lambda v: v["nc"] in (2, 4) and v["asp"] == 4),
+          lambda v: v["nik"] == 4 and not v["gen"], lambda v: v["nc"] in (2, 4) and v["asp"] == 4,
+          (("2 cusps", lambda v: v["nc"] == 2), ("4 cusps", lambda v: v["nc"] == 4))),
     Claim("S6-quaternary-generic", "6", "Quaternary generic manipulators have 2 aspects and belong "
           "to the homotopy class 2(1,0)",
           lambda v: v["nik"] == 4 and v["gen"], lambda v: v["asp"] == 2 and v["hom"] == "2(1,0)"),
-    Claim("S4-non-cuspidal-binary", "4, 6", "All non-cuspidal manipulators are binary",
+    Claim("S4-non-cuspidal-binary", "4", "All non-cuspidal manipulators are binary",
           lambda v: v["nc"] == 0, lambda v: v["nik"] == 2),
 )
 
@@ -268,9 +276,11 @@ def check_claims(rows: Iterable[dict], aspect_col: str = "n_aspects_merged",
 
     Returns one dict per claim: ``key, section, text, n_premise`` (rows the
     claim is about), ``n_fail`` (counter-examples), ``verdict`` (``holds``,
-    ``fails`` or ``vacuous``), ``cells`` (cells holding a counter-example,
-    with their numbers of counter-examples) and ``example`` (the first
-    counter-example's ``d3, r2, d4`` and properties).
+    ``holds in part``, ``fails`` or ``vacuous``), ``not_seen`` (the
+    alternatives of the claim that never occur, comma-separated), ``cells``
+    (cells holding a counter-example, with their numbers of counter-examples)
+    and ``example`` (the first counter-example's ``d3, r2, d4`` and
+    properties).
     """
     if aspect_col not in ("n_aspects_merged", "n_aspects"):
         raise ValueError(f"aspect_col must be 'n_aspects_merged' or 'n_aspects'; got {aspect_col!r}")
@@ -280,12 +290,16 @@ def check_claims(rows: Iterable[dict], aspect_col: str = "n_aspects_merged",
         concerned = [r for r in rows if c.premise(_v(r, aspect_col))]
         failing = [r for r in concerned if not c.conclusion(_v(r, aspect_col))]
         fails = Counter(_key(r) for r in failing)
-        verdict = "vacuous" if not concerned else ("holds" if not failing else "fails")
+        not_seen = [name for name, test in c.alternatives
+                    if not any(test(_v(r, aspect_col)) for r in concerned)]
+        verdict = ("vacuous" if not concerned else "fails" if failing
+                   else "holds in part" if not_seen else "holds")
         cells = ", ".join(f"({i},{j},{k})" + (f"x{fails[(i, j, k)]}" if fails[(i, j, k)] > 1 else "")
                           for (i, j, k) in sorted(fails)[:max_examples])
         if len(fails) > max_examples:
             cells += f", ... ({len(fails)} cells)"
         out.append({"key": c.key, "section": c.section, "text": c.text,
                     "n_premise": len(concerned), "n_fail": len(failing), "verdict": verdict,
+                    "not_seen": ", ".join(not_seen),
                     "cells": cells, "example": _example(failing[0], aspect_col) if failing else ""})
     return out
