@@ -28,12 +28,12 @@ INDEX   := $(BUILD)/html/index.html
 .PHONY: help venv vendor book test test-slow lint unit nbval notebooks data lock browser bench clean pdf tex atlas explorer
 
 help:
-	@echo "make book       build the HTML book (every notebook executed) -> $(INDEX)"
+	@echo "make book       build the HTML book (notebooks executed on 2 workers, cached) -> $(INDEX)"
 	@echo "make test       ruff, unit tests (tests/, slow ones excluded) and nbval over book/*.ipynb"
 	@echo "make test-slow  the slow unit tests (CI runs them too)"
 	@echo "make notebooks  re-execute book/*.ipynb in place (commit the outputs)"
 	@echo "make browser    headless-chromium check of the built book (after make book)"
-	@echo "make pdf        the whole book as one PDF -> $(PDF) (installs TeX Live with apt if missing)"
+	@echo "make pdf        the whole book as one PDF -> $(PDF) (reuses make book's executions; installs TeX Live with apt if missing)"
 	@echo "make data       recompute data/ (CAD cells, Table 4, the cell sweep, the atlas, the split cells; ~10 min)"
 	@echo "make bench      time the library's hot paths (classify, count_cusps, classify with r3)"
 	@echo "make atlas      dense atlas of the parameter box on dask (ATLAS_N=100: 10^6 points, 1.5-3.5 h on 2 cores)"
@@ -74,6 +74,12 @@ $(MATHJAX): node_modules/mathjax/es5/tex-chtml.js
 vendor: $(MATHJAX)
 
 # --- the book ----------------------------------------------------------------
+# The book's extension book/_ext/cuspidal_execute.py executes the notebooks
+# two at a time (cuspidal_execution_workers in _config.yml) into a jupyter-cache,
+# _build/.jupyter_cache/<digest of src/, data/, the lock>; the HTML and the PDF
+# builds take their outputs from it. A notebook is executed again when its code
+# changes, every notebook when anything under src/ or data/ or the lock changes
+# (a new digest), or when book/figures is not what the cached runs wrote.
 book: $(STAMP) $(MATHJAX)
 	$(VENV)/bin/jupyter-book build . -W --keep-going --builder html
 	@echo
@@ -82,9 +88,9 @@ book: $(STAMP) $(MATHJAX)
 # --- the PDF edition -----------------------------------------------------------
 # Jupyter Book's LaTeX builder with xelatex (the outputs' Unicode) and Debian's
 # TeX Live, installed with apt when missing (about 95 MB to download, 1.4 GB on
-# disk, 2-3 min). After `make book` the executed notebooks are reused from
-# _build/.doctrees; from a fresh clone they are executed. The PDF is also
-# copied into the HTML (the front page links it).
+# disk, 2-3 min). After `make book` it executes nothing (the same cache and
+# _build/.doctrees); from a fresh clone it executes the notebooks as `make book`
+# does. The PDF is also copied into the HTML (the front page links it).
 PDF := $(BUILD)/latex/cuspidal.pdf
 TEX_PACKAGES := latexmk texlive-latex-extra texlive-xetex texlive-fonts-recommended \
                 lmodern fonts-freefont-otf

@@ -24,8 +24,12 @@ exclude_patterns:
   - src/**
   - README.md
 
+# Notebook outputs come from a jupyter-cache that book/_ext/cuspidal_execute.py
+# fills first, two notebooks at a time, in _build/.jupyter_cache/<digest of
+# src/, data/ and the lock>: the HTML and the PDF builds share it, and a change
+# of a notebook's code or of the library means a fresh execution.
 execute:
-  execute_notebooks: force
+  execute_notebooks: cache
   timeout: 600
   raise_on_error: true
   stderr_output: show
@@ -74,6 +78,8 @@ sphinx:
     cuspidal_kernel: book/_ext
     # output layout: 100-character lines fit the column, no sideways scrolling
     cuspidal_layout: book/_ext
+    # the notebooks executed on two workers into a cache keyed by the library
+    cuspidal_execute: book/_ext
   config:
     # PDF edition: no xindy (the book has no index), Debian's FreeFont for xelatex
     latex_use_xindy: false
@@ -105,3 +111,17 @@ sphinx:
     # text/markdown outputs (e.g. the status table) rendered with tables
     nb_render_markdown_format: myst
     nb_execution_show_tb: true
+    # processes that execute the notebooks (book/_ext/cuspidal_execute.py)
+    cuspidal_execution_workers: 2
+    # started first when no earlier build recorded the times (a fresh clone):
+    # the longest notebooks, so that none is left to run alone at the end
+    cuspidal_execution_first:
+      - book/10_relaxing_r3.ipynb
+      - book/05_examples.ipynb
+      - book/07_parameter_atlas.ipynb
+      - book/09_after_the_paper.ipynb
+      - book/02_preliminaries.ipynb
+    # what the notebooks write beside their outputs (the figures the captions
+    # link): checked against the cache, which is emptied when they differ
+    cuspidal_execution_artifacts:
+      - book/figures

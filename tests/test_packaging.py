@@ -104,8 +104,14 @@ def test_npm_lock_matches_package_json(repo_root):
 
 def test_book_config_fails_on_errors_and_stays_offline(repo_root):
     cfg = yaml.safe_load((repo_root / "_config.yml").read_text())
-    assert cfg["execute"]["execute_notebooks"] == "force"
+    # outputs from the jupyter-cache that book/_ext/cuspidal_execute.py fills and
+    # keys by the library (tests/test_cuspidal_execute.py); never stored outputs
+    assert cfg["execute"]["execute_notebooks"] == "cache"
+    assert "cache" not in cfg["execute"], "the cache path is set by cuspidal_execute (keyed)"
+    assert cfg["sphinx"]["local_extensions"]["cuspidal_execute"] == "book/_ext"
     assert cfg["execute"]["raise_on_error"] is True
+    assert cfg["execute"]["allow_errors"] is False
+    assert cfg["execute"]["stderr_output"] == "show"
     sphinx = cfg["sphinx"]["config"]
     assert "://" not in sphinx["mathjax_path"], "MathJax must come from the site itself"
     assert sphinx["nb_ipywidgets_js"] == {}, "no require.js/widget bundles from a CDN"

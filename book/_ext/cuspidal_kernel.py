@@ -16,7 +16,14 @@ import zmq
 from jupyter_client.manager import KernelManager
 
 
-def setup(app):
+def use_encrypted_transport() -> None:
+    """Make ``"auto"`` the default encryption policy of every kernel manager
+    (where libzmq supports CURVE); also called in the workers of
+    ``cuspidal_execute``."""
     if zmq.has("curve"):
         KernelManager.transport_encryption.default_value = "auto"
+
+
+def setup(app):
+    use_encrypted_transport()
     return {"parallel_read_safe": True, "parallel_write_safe": True}
