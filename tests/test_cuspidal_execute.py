@@ -48,6 +48,8 @@ def test_digest_ignores_bytecode_and_outside_files(tmp_path):
     before = ce.inputs_digest(root)
     (root / "src" / "pkg" / "__pycache__" / "mod.cpython-311.pyc").write_bytes(b"\0" * 16)
     (root / "src" / "pkg" / "stray.pyc").write_bytes(b"\0")
+    (root / "src" / "pkg.egg-info").mkdir()                 # written by pip install -e
+    (root / "src" / "pkg.egg-info" / "PKG-INFO").write_text("Name: pkg\n")
     (root / "book").mkdir()
     (root / "book" / "chapter.ipynb").write_text("{}")   # a notebook's own code keys the cache
     assert ce.inputs_digest(root) == before

@@ -67,9 +67,9 @@ DIGEST_CHARS = 16
 
 def inputs_digest(root: Path) -> str:
     """The SHA-256 (hex) of everything a notebook's outputs depend on besides
-    its code cells: each file under ``src/`` and ``data/`` (path and bytes;
-    ``__pycache__`` excluded), the lock and ``pyproject.toml``, the Python
-    version and the variables of ``INPUT_ENV``.
+    its code cells: each file under ``src/`` and ``data/``, tracked or not
+    (path and bytes; bytecode and ``*.egg-info`` excluded), the lock and
+    ``pyproject.toml``, the Python version and the variables of ``INPUT_ENV``.
 
     Examples
     --------
@@ -94,7 +94,7 @@ def inputs_digest(root: Path) -> str:
         base = root / name
         files = []
         for dirpath, dirnames, filenames in os.walk(base):
-            dirnames[:] = [d for d in dirnames if d not in SKIP_DIRS]
+            dirnames[:] = [d for d in dirnames if d not in SKIP_DIRS and not d.endswith(".egg-info")]
             files += [Path(dirpath) / f for f in filenames if not f.endswith((".pyc", ".pyo"))]
         for path in sorted(files, key=lambda p: p.relative_to(root).as_posix()):
             add(path.relative_to(root).as_posix(), path.read_bytes())
@@ -211,18 +211,18 @@ def execute_into_cache(paths: list[Path], cache_dir: Path, *, workers: int = 2,
     jobs = [(p, timeout, allow_errors, in_temp) for p in todo]
     with multiprocessing.get_context().Pool(n, initializer=_init_worker) as pool:
         for path, nb, seconds, exc in pool.imap_unordered(_execute, jobs, chunksize=1):
-            if exc is not None:
+            if exc is None:
+                cache.cache_notebook_bundle(
+                    CacheBundleIn(nb, path, data={"execution_seconds": seconds}),
+                    check_validity=False, overwrite=True)
+                done.seconds[path] = seconds
+                report(f"executed {path} in {seconds:.1f} s")
+            else:
                 done.failed[path] = exc
                 report(f"FAILED {path} after {seconds:.1f} s")
-                continue
-            cache.cache_notebook_bundle(
-                CacheBundleIn(nb, path, data={"execution_seconds": seconds}),
-                check_validity=False, overwrite=True)
-            done.seconds[path] = seconds
-            if artifacts:
+            if artifacts:   # a failed notebook is executed again next time: its files too
                 (Path(cache_dir) / ARTIFACTS_FILE).write_text(
                     json.dumps(artifacts_state(artifacts), indent=1, sort_keys=True))
-            report(f"executed {path} in {seconds:.1f} s")
     return done
 
 
