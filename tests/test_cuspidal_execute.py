@@ -110,8 +110,11 @@ def test_workers_must_be_a_positive_integer(tmp_path):
 def test_execute_into_cache_in_parallel(tmp_path):
     from jupyter_cache import get_cache
 
+    # the kernel sends "chunk " and "end" as two messages; the cache holds one line
     ok = [_notebook(tmp_path / f"nb{i}.ipynb", f"print({i} * 7)",
-                    "import os; print(os.path.basename(os.getcwd()))") for i in range(3)]
+                    "import os; print(os.path.basename(os.getcwd()))",
+                    "import time; print('chunk', end=' ', flush=True); time.sleep(0.3); print('end')")
+          for i in range(3)]
     bad = _notebook(tmp_path / "bad.ipynb", "print('before')", "raise ValueError('no such cell')")
     cache_dir, figs = tmp_path / "cache", tmp_path / "figs"
     done = ce.execute_into_cache([*ok, bad], cache_dir, workers=2, timeout=120,
@@ -121,7 +124,8 @@ def test_execute_into_cache_in_parallel(tmp_path):
     cache = get_cache(str(cache_dir))
     for i, path in enumerate(ok):   # myst-nb's own lookup finds each, executed in its folder
         _, merged = cache.merge_match_into_notebook(nbformat.read(path, as_version=4))
-        assert _stdout(merged) == f"{i * 7}\n{tmp_path.name}\n"
+        assert _stdout(merged) == f"{i * 7}\n{tmp_path.name}\nchunk end\n"
+        assert [len(c.outputs) for c in merged.cells if c.cell_type == "code"] == [1, 1, 1]
     with pytest.raises(KeyError):
         cache.match_cache_notebook(nbformat.read(bad, as_version=4))
     assert not ce.artifacts_changed(cache_dir, [figs])

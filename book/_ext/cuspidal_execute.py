@@ -12,7 +12,8 @@ fills that cache first, in parallel:
   of the last build, kept in ``_build/.jupyter_cache``, else as
   ``cuspidal_execution_first`` names them), with the same function and settings myst-nb uses
   (``jupyter_cache.executors.utils.single_nb_execution``, ``timeout``,
-  ``allow_errors``, in the notebook's folder), and stored in the cache the
+  ``allow_errors``, in the notebook's folder), its stream outputs merged as
+  ``make notebooks`` merges them (deterministic), and stored in the cache the
   way myst-nb stores it; myst-nb then finds every notebook there.  A failed
   notebook is reported with its traceback and fails the build when
   ``raise_on_error`` is set;
@@ -138,12 +139,18 @@ def _execute(job: tuple[str, int, bool, bool]) -> tuple[str, nbformat.NotebookNo
     """Execute one notebook (in a worker): ``(path, notebook, seconds, traceback or None)``."""
     from jupyter_cache.executors.utils import single_nb_execution
 
+    from nbconvert.preprocessors import CoalesceStreamsPreprocessor
+
     path, timeout, allow_errors, in_temp = job
     nb = nbformat.read(path, as_version=4)
     with tempfile.TemporaryDirectory() if in_temp else nullcontext(str(Path(path).parent)) as cwd:
         result = single_nb_execution(nb, cwd=cwd, timeout=timeout,
                                      allow_errors=allow_errors, meta_override=True)
-    return path, result.nb, result.time, result.exc_string
+    # how the kernel cut its stdout into messages varies from run to run (a
+    # cut inside a line became a line break in myst-nb's merge): merged here as
+    # `make notebooks` merges the committed outputs
+    nb, _ = CoalesceStreamsPreprocessor().preprocess(result.nb, {})
+    return path, nb, result.time, result.exc_string
 
 
 def _init_worker() -> None:
