@@ -17,3 +17,4 @@ chapters:
   - file: book/10_relaxing_r3
   - file: book/11_explorer
   - file: book/how_to_cite
+  - file: book/reproducing
