@@ -1,3 +1,5 @@
+import csv
+import io
 import json
 import subprocess
 import sys
@@ -187,3 +189,165 @@ def test_cli_r3_unresolved_is_one_line_exit_3():
         assert proc.returncode == 3 and proc.stdout == ""
         assert proc.stderr.count("\n") == 1 and "r3 != 0" in proc.stderr
         assert "Traceback" not in proc.stderr
+
+
+# --- classify --csv ------------------------------------------------------------------
+
+def _csv_run(tmp_path, text: str | bytes, *extra: str) -> subprocess.CompletedProcess:
+    """``cuspidal classify --csv FILE`` in a fresh process (stderr is not a TTY: no bar)."""
+    path = tmp_path / "designs.csv"
+    if isinstance(text, bytes):
+        path.write_bytes(text)
+    else:
+        path.write_text(text, encoding="utf-8")
+    return subprocess.run([sys.executable, "-m", "cuspidal", "classify", "--csv", str(path), *extra],
+                          capture_output=True, text=True, timeout=300)
+
+
+def _as_dict_text(value) -> str:
+    """A value of Classification.as_dict as the CSV field it must become (an independent writer)."""
+    if value is None:
+        return ""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, list):
+        return ";".join(str(v) for v in value)
+    return repr(value) if isinstance(value, float) else str(value)
+
+
+def test_csv_good_file_matches_classify(tmp_path, capsys):
+    """Each output row holds the input's line number and values and classify()'s fields, in input order."""
+    from cuspidal import Manipulator, classify
+    from cuspidal.csv_classify import RESULT_COLUMNS
+
+    designs = [(2.0, 1.5, 1.0), (0.21, 0.05, 0.1), (0.75, 1.25, 1.0)]  # the last on A_zero: sides
+    path = tmp_path / "d.csv"
+    path.write_text("r2, d3 ,d4\n" + "".join(f"{r2},{d3},{d4}\n\n" for d3, d4, r2 in designs), encoding="utf-8")
+    assert main(["classify", "--csv", str(path)]) == 0
+    out, err = capsys.readouterr()
+    assert err == ""
+    rows = list(csv.DictReader(io.StringIO(out)))
+    assert list(rows[0]) == ["line", "d3", "d4", "r2", *RESULT_COLUMNS]
+    assert [r["line"] for r in rows] == ["2", "4", "6"]
+    for (d3, d4, r2), row in zip(designs, rows):
+        d = classify(Manipulator(d3, d4, r2)).as_dict()
+        assert set(d) == set(row) - {"line"}
+        for key, value in d.items():
+            if key == "sides":
+                assert (json.loads(row[key]) if row[key] else None) == value
+            else:
+                assert row[key] == _as_dict_text(value), key
+    assert rows[2]["sides"] and rows[2]["degenerate"].startswith("A_zero")
+    # --out writes the same bytes as stdout, and nothing on stdout
+    target = tmp_path / "out.csv"
+    assert main(["classify", "--csv", str(path), "--out", str(target), "--quiet"]) == 0
+    assert capsys.readouterr() == ("", "")
+    assert target.read_text(encoding="utf-8") == out
+
+
+def test_csv_bad_rows_reported_with_line_numbers_exit_4(tmp_path):
+    text = ("d3,d4,r2\n"
+            "2,1.5,1\n"          # 2 good
+            "abc,1,1\n"          # 3 not a number
+            "1,1\n"              # 4 missing r2
+            "\n"                 # 5 blank: skipped
+            "1,1,1,5\n"          # 6 an extra field
+            "1e6,1,1\n"          # 7 out of range
+            "0.8,,1\n"           # 8 empty d4
+            "0.21,0.05,0.1\n")   # 9 good
+    proc = _csv_run(tmp_path, text)
+    assert proc.returncode == 4
+    assert "Traceback" not in proc.stderr
+    err = proc.stderr.strip().splitlines()
+    assert all(e.startswith("cuspidal: error: ") for e in err)
+    expected = {3: "d3 must be a finite real number > 0 written in decimal", 4: "missing field r2",
+                6: "4 fields, but the header names 3 columns", 7: "d3 must be in the supported range",
+                8: "d4 is empty"}
+    assert len(err) == len(expected) + 1
+    for e, (line, needle) in zip(err, expected.items()):
+        assert f"designs.csv, line {line}: " in e and needle in e
+    assert "5 of 7 rows failed (lines 3, 4, 6, 7, 8)" in err[-1]
+    rows = list(csv.DictReader(io.StringIO(proc.stdout)))
+    assert [(r["line"], r["d3"], r["kind"]) for r in rows] == [("2", "2.0", "quaternary"), ("9", "0.21", "binary")]
+
+
+def test_csv_r3_column(tmp_path, capsys):
+    from cuspidal import Manipulator, classify
+
+    path = tmp_path / "d.csv"
+    path.write_text("d3,d4,r2,r3\n2,1.5,1,0\n2,1.5,1,0.3\n2,1.5,1,\n2,1.5,1,-2e6\n", encoding="utf-8")
+    assert main(["classify", "--csv", str(path)]) == 4
+    out, err = capsys.readouterr()
+    assert "line 4: r3 is empty" in err and "line 5: r3 must be 0 or of absolute value" in err
+    rows = list(csv.DictReader(io.StringIO(out)))
+    assert [r["r3"] for r in rows] == ["0.0", "0.3"] and list(rows[0])[:5] == ["line", "d3", "d4", "r2", "r3"]
+    for row, r3 in zip(rows, (0.0, 0.3)):
+        c = classify(Manipulator(2.0, 1.5, 1.0, r3=r3))
+        assert (row["n_cusps"], row["n_aspects"], row["kind"]) == (str(c.n_cusps), str(c.n_aspects), c.kind)
+
+
+def test_csv_row_that_cannot_be_classified(tmp_path, capsys, monkeypatch):
+    import cuspidal.cli as cli
+
+    real = cli.classify
+
+    def flaky(m):
+        if m.d3 == 1.0:
+            raise RuntimeError("the sweep failed\non two lines")
+        return real(m)
+
+    monkeypatch.setattr(cli, "classify", flaky)
+    path = tmp_path / "d.csv"
+    path.write_text("d3,d4,r2\n1,1,1\n2,1.5,1\n", encoding="utf-8")
+    assert main(["classify", "--csv", str(path)]) == cli.EXIT_ROWS == 4
+    out, err = capsys.readouterr()
+    assert "line 2: could not classify" in err and "RuntimeError: the sweep failed on two lines" in err
+    assert [r["line"] for r in csv.DictReader(io.StringIO(out))] == ["3"]
+
+
+def test_csv_header_only_is_an_empty_table(tmp_path):
+    proc = _csv_run(tmp_path, "d3,d4,r2\n")
+    assert proc.returncode == 0 and proc.stderr == ""
+    assert proc.stdout.splitlines()[0].startswith("line,d3,d4,r2,n_cusps") and len(proc.stdout.splitlines()) == 1
+
+
+@pytest.mark.parametrize("text, needle", [
+    ("", "is empty: expected a header naming the columns d3, d4, r2"),
+    ("\n \n", "is empty"),
+    ("d3,d4,x\n1,1,1\n", "unknown column 'x'"),
+    ("d3,d4\n1,1\n", "lacks the column r2"),
+    ("d3,d4,r2,d3\n1,1,1,1\n", "column 'd3' named twice"),
+    (b"d3,d4,r2\n\xff\xfe,1,1\n", "not UTF-8 text"),
+    (None, "no such file"),
+])
+def test_csv_unusable_file_one_line_exit_2(tmp_path, text, needle):
+    if text is None:
+        proc = subprocess.run([sys.executable, "-m", "cuspidal", "classify", "--csv", str(tmp_path / "none.csv")],
+                              capture_output=True, text=True, timeout=60)
+    else:
+        proc = _csv_run(tmp_path, text)
+    assert proc.returncode == 2 and proc.stdout == ""
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and needle in lines[0] and lines[0].startswith("cuspidal: error: ")
+    assert "Traceback" not in proc.stderr
+
+
+@pytest.mark.parametrize("args, needle", [
+    (["--csv", "f.csv", "--d3", "1"], "--csv: not allowed with argument --d3"),
+    (["--csv", "f.csv", "--json"], "--csv: not allowed with argument --json"),
+    (["--d3", "1", "--d4", "1", "--r2", "1", "--out", "f.csv"], "--out: only with --csv"),
+])
+def test_csv_option_conflicts_exit_2(capsys, args, needle):
+    with pytest.raises(SystemExit) as info:
+        main(["classify", *args])
+    assert info.value.code == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and needle in err
+
+
+def test_csv_help_documents_format_and_exit_codes():
+    proc = subprocess.run([sys.executable, "-m", "cuspidal", "classify", "--help"],
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0
+    for needle in ("--csv FILE", "a header line naming the columns", "4  --csv: some rows were bad"):
+        assert needle in proc.stdout

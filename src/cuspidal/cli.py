@@ -2,26 +2,33 @@
 
 * ``cuspidal classify --d3 2 --d4 1.5 --r2 1 [--r3 X] [--json]``: classify one
   manipulator (``--r3``: the offset of the paper's future work, default 0);
+* ``cuspidal classify --csv FILE [--out FILE] [--quiet]``: classify a CSV file
+  of designs, one output row per good input row (:mod:`cuspidal.csv_classify`);
 * ``cuspidal data {cells,table4,sweep,atlas,split,offset,all} [--workers N]``: recompute
   the files of ``data/`` (``make data`` runs ``cuspidal data all``).
 
 Every failure is one line on stderr, never a traceback: exit status 2 for bad
-arguments, 3 when the manipulator (or the data) could not be computed.
+arguments (with ``--csv``: also a missing, unreadable or empty file, or a bad
+header), 3 when the manipulator (or the data) could not be computed, 4 when
+some rows of a ``--csv`` file were bad or could not be classified (one line
+each, with its line number; the output holds every other row).
 """
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
+import os
 import re
 import sys
 
-from . import __version__, atlas, cad, cellsweep, comparison, examples, offset_atlas, paths, tables
-from .classify import check_offset_supported, classify
+from . import __version__, atlas, cad, cellsweep, comparison, csv_classify, examples, offset_atlas, paths, tables
+from .classify import classify
+from .csv_classify import NUMBER, parse_length, parse_offset
 from .kinematics import Manipulator
 from .tolerances import SUPPORTED_MAX, SUPPORTED_MIN
-from .validation import check_supported, validate_length, validate_offset
 
-__all__ = ["DATA_TARGETS", "CELLS_COLUMNS", "JSON_SCHEMA", "EXIT_USAGE", "EXIT_COMPUTE",
+__all__ = ["DATA_TARGETS", "CELLS_COLUMNS", "JSON_SCHEMA", "EXIT_USAGE", "EXIT_COMPUTE", "EXIT_ROWS",
            "write_cells_csv", "write_data", "build_parser", "main"]
 
 #: Version of the layout of ``cuspidal classify --json`` (the key ``schema``):
@@ -34,6 +41,9 @@ JSON_SCHEMA = 2
 EXIT_USAGE = 2
 #: Exit status when the classification (or a data file) could not be computed.
 EXIT_COMPUTE = 3
+#: Exit status of ``classify --csv`` when some rows were bad or could not be
+#: classified (each reported on stderr; the output holds every other row).
+EXIT_ROWS = 4
 #: The prefix of every error line.
 _PREFIX = "cuspidal: error: "
 
@@ -96,40 +106,22 @@ class _Parser(argparse.ArgumentParser):
         self.exit(EXIT_USAGE, f"{_PREFIX}{message}\n")
 
 
-#: A decimal number as Python writes one: no ``_`` separators, no hex, no
-#: spaces; ``nan`` and ``inf`` are read so that the message can name them.
-_NUMBER = re.compile(r"[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?|[+-]?(nan|inf|infinity)", re.I)
-
-
 def _length(name: str):
     def parse(text: str) -> float:
-        if not _NUMBER.fullmatch(text):
-            raise argparse.ArgumentTypeError(
-                f"{name} must be a finite real number > 0 written in decimal (e.g. 1.5 or 2e-3); "
-                f"got {text!r}"
-            )
         try:
-            value = validate_length(name, float(text))
-            check_supported(name, value)
+            return parse_length(name, text)
         except ValueError as exc:
             raise argparse.ArgumentTypeError(str(exc)) from None
-        return value
 
     return parse
 
 
 def _offset(text: str) -> float:
     """``--r3``: any finite real written in decimal (0, or ``|r3|`` in the supported range)."""
-    if not _NUMBER.fullmatch(text):
-        raise argparse.ArgumentTypeError(
-            f"r3 must be a finite real number written in decimal (e.g. 0.3, -0.3 or 2e-3); got {text!r}"
-        )
     try:
-        value = validate_offset("r3", float(text))
-        check_offset_supported(value)
+        return parse_offset(text)
     except ValueError as exc:
         raise argparse.ArgumentTypeError(str(exc)) from None
-    return value
 
 
 class _Once(argparse.Action):
@@ -153,11 +145,26 @@ example:
   cuspidal classify --d3 2 --d4 1.5 --r2 1          (the paper's Figure 1)
   cuspidal classify --d3 2 --d4 1.5 --r2 1 --json   (JSON, keys schema, version, ...)
   cuspidal classify --d3 2 --d4 1.5 --r2 1 --r3 0.3 (with an offset r3, the future work)
+  cuspidal classify --csv designs.csv --out results.csv
+
+classify --csv FILE: FILE is CSV (UTF-8): a header line naming the columns
+  d3, d4, r2 (any order) and optionally r3, no other; then one design per
+  line, the values in decimal as for --d3 ...; blank lines are skipped.  The
+  output (CSV on stdout, or --out FILE) has one row per good input row, in
+  order: line (the row's line number in FILE), d3, d4, r2 (and r3 if FILE has
+  it), then the keys of the JSON output (lists joined by ';', sides as JSON,
+  null as an empty field).  A bad row (a field missing, empty, extra, not a
+  decimal number or out of range) or one that cannot be classified is
+  reported on stderr with its line number and left out; the run goes on.
+  A progress bar is shown on stderr when it is a terminal (not with --quiet).
 
 exit status:
   0  success
-  2  bad arguments (one line on stderr)
+  2  bad arguments; with --csv also a missing, unreadable or empty FILE or
+     a bad header (one line on stderr, nothing classified)
   3  the classification or the data could not be computed (one line on stderr)
+  4  --csv: some rows were bad or could not be classified (one line each on
+     stderr, with the line number); the output holds every other row
 """
 
 
@@ -170,16 +177,20 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--version", action="version", version=f"cuspidal {__version__}")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
-    c = sub.add_parser("classify", help="classify one manipulator (lengths over d2)",
+    c = sub.add_parser("classify", help="classify one manipulator (lengths over d2), or a CSV file of them",
                        epilog=_EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
     supported = f"[{_sci(SUPPORTED_MIN)}, {_sci(SUPPORTED_MAX)}]"
     for name in ("d3", "d4", "r2"):
-        c.add_argument(f"--{name}", type=_length(name), required=True, action=_Once,
-                       metavar="X", help=f"{name}/d2, a decimal number in {supported}")
+        c.add_argument(f"--{name}", type=_length(name), action=_Once,
+                       metavar="X", help=f"{name}/d2, a decimal number in {supported} (required without --csv)")
     c.add_argument("--r3", type=_offset, action=_Once, metavar="X",
                    help=f"r3/d2, the offset along the third joint axis: a decimal number, 0 (the "
                         f"default, the paper's family) or of absolute value in {supported}")
     c.add_argument("--json", action="store_true", help="print the classification as JSON")
+    c.add_argument("--csv", metavar="FILE", action=_Once,
+                   help="classify every design of the CSV file FILE (format below) instead")
+    c.add_argument("--out", metavar="FILE", action=_Once, help="with --csv: write the output CSV to FILE")
+    c.add_argument("--quiet", action="store_true", help="with --csv: no progress bar")
     d = sub.add_parser("data", help="recompute the files of data/", epilog=_EPILOG,
                        formatter_class=argparse.RawDescriptionHelpFormatter)
     d.add_argument("target", choices=[*DATA_TARGETS, "all"], help="which files")
@@ -199,7 +210,7 @@ def _join_negative_values(argv: list[str]) -> list[str]:
     while i < len(argv):
         a = argv[i]
         if a in _LENGTH_OPTIONS and i + 1 < len(argv) and argv[i + 1].startswith("-") \
-                and _NUMBER.fullmatch(argv[i + 1]):
+                and NUMBER.fullmatch(argv[i + 1]):
             out.append(f"{a}={argv[i + 1]}")
             i += 2
             continue
@@ -208,9 +219,62 @@ def _join_negative_values(argv: list[str]) -> list[str]:
     return out
 
 
-def _fail(message: str) -> int:
+def _fail(message: str, status: int = EXIT_COMPUTE) -> int:
     print(f"{_PREFIX}{' '.join(message.split())}", file=sys.stderr)
-    return EXIT_COMPUTE
+    return status
+
+
+def _check_classify_args(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
+    """``--csv`` excludes the lengths and ``--json``; without it ``--d3 --d4 --r2`` are required."""
+    given = [f"--{n}" for n in ("d3", "d4", "r2", "r3") if getattr(args, n) is not None]
+    if args.csv is not None:
+        for other in given + (["--json"] if args.json else []):
+            parser.error(f"argument --csv: not allowed with argument {other}")
+        return
+    for opt in ("out", "quiet"):
+        if getattr(args, opt):
+            parser.error(f"argument --{opt}: only with --csv")
+    missing = [f"--{n}" for n in ("d3", "d4", "r2") if getattr(args, n) is None]
+    if missing:
+        parser.error(f"the following arguments are required: {', '.join(missing)} (or --csv FILE)")
+
+
+def _classify_file(args: argparse.Namespace) -> int:
+    """``classify --csv``: read and check the file, classify its rows, the exit status."""
+    name = args.csv
+    try:
+        with open(name, encoding="utf-8-sig", newline="") as fh:
+            text = fh.read()
+    except FileNotFoundError:
+        return _fail(f"--csv {name}: no such file", EXIT_USAGE)
+    except UnicodeDecodeError:
+        return _fail(f"--csv {name}: not UTF-8 text", EXIT_USAGE)
+    except OSError as exc:
+        return _fail(f"--csv {name}: cannot read it ({exc.strerror or exc})", EXIT_USAGE)
+    try:
+        designs = csv_classify.read_designs(text, name)
+    except csv_classify.InputError as exc:
+        return _fail(str(exc), EXIT_USAGE)
+    try:
+        out = sys.stdout if args.out is None else open(args.out, "w", encoding="utf-8", newline="")
+    except OSError as exc:
+        return _fail(f"--out {args.out}: cannot write it ({exc.strerror or exc})", EXIT_USAGE)
+    try:
+        with out if args.out is not None else contextlib.nullcontext(out):
+            summary = csv_classify.classify_csv(designs, out, name=name,
+                                                progress=not args.quiet and sys.stderr.isatty(),
+                                                prefix=_PREFIX, classify_fn=classify)
+            out.flush()
+    except OSError as exc:  # a closed pipe, a full disk
+        if isinstance(exc, BrokenPipeError):  # nothing more can reach stdout: no second error at exit
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return _fail(f"could not write the output ({type(exc).__name__}: {exc})")
+    if summary.failed:
+        lines = ", ".join(map(str, summary.failed[:10])) + (", ..." if len(summary.failed) > 10 else "")
+        return _fail(f"{len(summary.failed)} of {len(designs[1])} rows failed "
+                     f"(line{'s' if len(summary.failed) > 1 else ''} {lines}); "
+                     f"the other {summary.written} are in the output", EXIT_ROWS)
+    return 0
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -225,6 +289,9 @@ def main(argv: list[str] | None = None) -> int:
         for path in written:
             print(f"wrote {path}")
         return 0
+    _check_classify_args(parser, args)
+    if args.csv is not None:
+        return _classify_file(args)
     r3 = 0.0 if args.r3 is None else args.r3
     m = Manipulator(d3=args.d3, d4=args.d4, r2=args.r2, r3=r3)  # the values are checked by the parser
     try:

@@ -30,6 +30,7 @@ __all__ = [
     "DIGITS10",
     "DIGITS12",
     "format_value",
+    "format_row",
     "csv_text",
     "write_csv",
     "read_csv",
@@ -86,6 +87,12 @@ def format_value(value: object, style: Style = FULL) -> str:
     return str(value)
 
 
+def format_row(row: Mapping[str, object], columns: Sequence[str], style: Style = FULL) -> list[str]:
+    """The fields of one row in the order ``columns``: a string as it is, any other value by
+    :func:`format_value` (a missing key raises ``KeyError``)."""
+    return [v if isinstance(v, str) else format_value(v, style) for v in (row[c] for c in columns)]
+
+
 def csv_text(rows: Iterable[Mapping[str, object]], columns: Sequence[str],
              style: Style = FULL) -> str:
     """The text of a CSV file: the header ``columns``, then one line per row.
@@ -100,8 +107,7 @@ def csv_text(rows: Iterable[Mapping[str, object]], columns: Sequence[str],
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(columns)
     for r in rows:
-        w.writerow([v if isinstance(v, str) else format_value(v, style)
-                    for v in (r[c] for c in columns)])
+        w.writerow(format_row(r, columns, style))
     return buf.getvalue()
 
 
