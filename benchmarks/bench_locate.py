@@ -5,8 +5,8 @@
 Seeded uniform points of the box ``0.01 <= d3 <= 2.8, 0.01 <= r2 <= 1.5,
 0.01 <= d4 <= 3``: the time per point of ``locate_cells`` over ``--points``
 points and of ``locate_cell`` over the first ``--exact`` of them, measured in
-one run (quote the ratio; the machine's load is printed), and the share of
-points the float roots leave to the exact fallback.
+one run (quote the ratio; the machine's load is printed), and the shares of
+points the float sums leave undecided and that the exact fallback gets.
 """
 from __future__ import annotations
 
@@ -40,8 +40,12 @@ def main(argv=None) -> None:
             pass
     one = (time.perf_counter() - t0) / args.exact
     _, ok = locate_many._float_labels(p[:, 0], p[:, 1], p[:, 2])
-    print(f"locate_cells, {args.points} points: {many * 1e6:.1f} us/point "
-          f"(fallback to locate_cell: {np.count_nonzero(~ok)} points, {100 * (1 - ok.mean()):.3f}%)")
+    q = p[~ok]
+    _, ok2 = locate_many._float_labels(q[:, 0], q[:, 1], q[:, 2], rounded=True)
+    exact = np.count_nonzero(~ok2)
+    print(f"locate_cells, {args.points} points: {many * 1e6:.1f} us/point (float sums undecided: "
+          f"{q.shape[0]} points, {100 * q.shape[0] / args.points:.3f}%; of those, left to locate_cell: "
+          f"{exact}, {100 * exact / args.points:.3f}%)")
     print(f"locate_cell, {args.exact} points: {one * 1e3:.1f} ms/point; ratio {one / many:.0f}")
     print(f"load average at end: {os.getloadavg()[0]:.2f}")
 

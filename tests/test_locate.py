@@ -106,6 +106,28 @@ def test_agrees_near_every_boundary():
     _agree(pts)
 
 
+def test_rounded_coefficients_decide_next_to_d3_equal_1():
+    """Next to d3 = 1 a coefficient cancels: the float sums cannot decide, the rounded exact sums can."""
+    p = np.array([[0.9997, 0.7944, 1.2136], [1.0001, 0.9066, 1.0952], [1.0002, 1.4026, 1.3979]])
+    _, ok = locate_many._float_labels(p[:, 0], p[:, 1], p[:, 2])
+    assert not ok.any()
+    labels, ok = locate_many._float_labels(p[:, 0], p[:, 1], p[:, 2], rounded=True)
+    assert ok.all()
+    assert [tuple(r) for r in labels] == [cad.locate_cell(d3=a, d4=c, r2=b) for a, b, c in p]
+
+
+def test_coefficient_error_bounds_are_consistent():
+    """The float sums and the exactly summed, rounded coefficients differ by less than their two bounds."""
+    rng = np.random.default_rng(9)
+    d3, r2 = rng.uniform(1e-3, 3.0, 50), rng.uniform(1e-3, 2.0, 50)
+    level2, level3, _ = locate_many._tables()
+    for tab, values in [(t, (d3,)) for t in level2] + [(t, (d3, r2)) for t in level3]:
+        powers = tuple(locate_many._powers(v, 8) for v in values)
+        c, err = locate_many._coefficients(tab, powers)
+        q, qerr = locate_many._rounded_coefficients(tab, values)
+        assert np.all(np.abs(c - q) <= err + qerr)
+
+
 def test_on_boundary_raise_and_mark():
     d3 = [0.21, 1.0, 0.625, 1.5]
     r2 = [0.1, 0.3, 0.5, 0.55]

@@ -24,9 +24,11 @@ exact doubles ``d3``, ``r2``), of Horner's rule and of the product
 (:data:`cuspidal.tolerances.LOCATE_ERROR_INFLATION`).  A point is *certified*
 at a level when every disk meeting the segment ``[0, x]`` of the real axis is
 isolated, centred on the axis and inside ``(0, x)``; the count of roots below
-``x`` is then the number of those disks, exactly.  Every other point (near a
-boundary, near a critical value of ``d3``, an ill-conditioned root) goes to
-the exact :func:`.locate.locate_cell`.
+``x`` is then the number of those disks, exactly.  The points left undecided
+are tried again with each coefficient summed exactly in rationals and rounded
+once (a coefficient lost to cancellation, as next to ``d3 = 1``); those still
+undecided (near a boundary, near a critical value of ``d3``, an
+ill-conditioned root) go to the exact :func:`.locate.locate_cell`.
 """
 from __future__ import annotations
 
@@ -126,6 +128,29 @@ def _coefficients(table: tuple, powers: tuple) -> tuple[np.ndarray, np.ndarray]:
     return c, LOCATE_ERROR_INFLATION * gamma * s
 
 
+def _rounded_coefficients(table: tuple, values: tuple) -> tuple[np.ndarray, np.ndarray]:
+    """As :func:`_coefficients`, the sums exact (rationals at the doubles ``values``), rounded once.
+
+    The second try on the points the float sums leave undecided (a coefficient
+    lost to cancellation, as next to ``d3 = 1``): each coefficient is within
+    ``u |c|`` of the exact one.  About 50 times faster than
+    :func:`.locate.locate_cell` and 100 times slower than :func:`_coefficients`.
+    """
+    deg, terms, _ = table
+    c = np.zeros((values[0].shape[0], deg + 1))
+    for m, xs in enumerate(zip(*(v.tolist() for v in values))):
+        qs = [Fraction(x) for x in xs]
+        acc = [Fraction(0)] * (deg + 1)
+        for k, exps, a in terms:
+            t = Fraction(int(a))
+            for q, e in zip(qs, exps):
+                if e:
+                    t *= q ** e
+            acc[deg - k] += t
+        c[m] = [float(q) for q in acc]
+    return c, LOCATE_ERROR_INFLATION * _U * np.abs(c)
+
+
 def _disks(c: np.ndarray, err: np.ndarray) -> tuple:
     """Inclusion disks of the roots of each row's polynomial: ``(ok, z, rho, isolated)``.
 
@@ -184,24 +209,34 @@ def _count_below(disks: tuple, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return np.sum(relevant, axis=1), ok & np.all(~relevant | good, axis=1)
 
 
-def _level(tables: tuple, powers: tuple, inverse: np.ndarray, x: np.ndarray) -> tuple:
+def _level(tables: tuple, values: tuple, inverse: np.ndarray, x: np.ndarray, rounded: bool) -> tuple:
     """``1 +`` the roots below ``x`` of every polynomial of a level; certified rows.
 
     The disks are computed once per distinct value of the parameters
-    (``powers`` of those values, ``inverse`` maps the points to them).
+    (``values``, 1-D arrays; ``inverse`` maps the points to them), the
+    coefficients by :func:`_rounded_coefficients` if ``rounded``, else by
+    :func:`_coefficients`.
     """
     count = np.ones(x.shape, dtype=np.int64)
     ok = np.ones(x.shape, dtype=bool)
+    if not rounded:
+        top = [max(max(t[1][p] for t in tab[1]) for tab in tables) for p in range(len(values))]
+        powers = tuple(_powers(v, n) for v, n in zip(values, top))
     for tab in tables:
-        disks = tuple(a[inverse] for a in _disks(*_coefficients(tab, powers)))
+        coeffs = _rounded_coefficients(tab, values) if rounded else _coefficients(tab, powers)
+        disks = tuple(a[inverse] for a in _disks(*coeffs))
         cnt, good = _count_below(disks, x)
         count += cnt
         ok &= good
     return count, ok
 
 
-def _float_labels(d3: np.ndarray, r2: np.ndarray, d4: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Labels ``(n, 3)`` from the float roots, and the rows whose labels are certified."""
+def _float_labels(d3: np.ndarray, r2: np.ndarray, d4: np.ndarray,
+                  rounded: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """Labels ``(n, 3)`` from the float roots, and the rows whose labels are certified.
+
+    ``rounded``: the coefficients by :func:`_rounded_coefficients` (the second try).
+    """
     level2, level3, crit = _tables()
     ok = np.ones(d3.shape, dtype=bool)
     i = np.ones(d3.shape, dtype=np.int64)
@@ -209,12 +244,10 @@ def _float_labels(d3: np.ndarray, r2: np.ndarray, d4: np.ndarray) -> tuple[np.nd
         ok &= (d3 < lo) | (d3 > hi)
         if zone:
             i += d3 > hi
-    top3 = max(max(t[1][0] for t in tab[1]) for tab in level2 + level3)
-    top2 = max(max(t[1][1] for t in tab[1]) for tab in level3)
     u3, inv3 = np.unique(d3, return_inverse=True)
-    j, ok2 = _level(level2, (_powers(u3, top3),), inv3.ravel(), r2)
+    j, ok2 = _level(level2, (u3,), inv3.ravel(), r2, rounded)
     u32, inv32 = np.unique(np.stack([d3, r2], axis=1), axis=0, return_inverse=True)
-    k, ok3 = _level(level3, (_powers(u32[:, 0], top3), _powers(u32[:, 1], top2)), inv32.ravel(), d4)
+    k, ok3 = _level(level3, (u32[:, 0], u32[:, 1]), inv32.ravel(), d4, rounded)
     return np.stack([i, j, k], axis=1), ok & ok2 & ok3
 
 
@@ -238,10 +271,10 @@ def _points(d3, d4, r2) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 def locate_cells(*args, d3=None, d4=None, r2=None, on_boundary: str = "raise") -> np.ndarray:
     """Labels ``(i, j, k)`` of the open cells holding many points, keyword-only.
 
-    The same labels as :func:`.locate.locate_cell` point by point, about a
-    thousand times faster: float roots with a certified error bound (module
-    docstring), and :func:`.locate.locate_cell` itself for the points that
-    bound does not settle (near a cell boundary).
+    The same labels as :func:`.locate.locate_cell` point by point, some
+    hundreds of times faster: float roots with a certified error bound
+    (module docstring), and :func:`.locate.locate_cell` itself for the points
+    that bound does not settle (near a cell boundary).
 
     Parameters
     ----------
@@ -302,6 +335,9 @@ def locate_cells(*args, d3=None, d4=None, r2=None, on_boundary: str = "raise") -
     for start in range(0, x3.size, LOCATE_CHUNK):
         part = slice(start, start + LOCATE_CHUNK)
         labels[part], ok[part] = _float_labels(x3[part], x2[part], x4[part])
+    again = np.flatnonzero(~ok)
+    if again.size:
+        labels[again], ok[again] = _float_labels(x3[again], x2[again], x4[again], rounded=True)
     for m in np.flatnonzero(~ok):
         labels[m] = _exact(m, float(x3[m]), float(x4[m]), float(x2[m]), on_boundary)
     return labels
