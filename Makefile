@@ -154,6 +154,7 @@ data: $(STAMP)
 bench: $(STAMP)
 	$(PY) benchmarks/bench_library.py
 	$(PY) benchmarks/bench_offset.py
+	$(PY) benchmarks/bench_many.py
 
 # --- notebooks executed in place -------------------------------------------
 # Stream outputs are merged after execution: how a kernel splits its stdout

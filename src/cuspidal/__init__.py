@@ -7,6 +7,7 @@ workspace with their numbers of IK solutions, and one :func:`classify`.
 """
 
 from .aspects import Aspects, aspects
+from .batch import classify_many
 from .classify import Classification, classify
 from .cusps import CuspPoints, count_cusps, cusp_points
 from .ik import ik, n_ik
@@ -34,6 +35,7 @@ __all__ = [
     "SingularCurve",
     "aspects",
     "classify",
+    "classify_many",
     "count_cusps",
     "critical_curves",
     "crossing_points",

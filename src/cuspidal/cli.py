@@ -2,8 +2,9 @@
 
 * ``cuspidal classify --d3 2 --d4 1.5 --r2 1 [--r3 X] [--json]``: classify one
   manipulator (``--r3``: the offset of the paper's future work, default 0);
-* ``cuspidal data {cells,table4,sweep,atlas,split,offset,all} [--workers N]``: recompute
-  the files of ``data/`` (``make data`` runs ``cuspidal data all``).
+* ``cuspidal data {cells,table4,sweep,atlas,split,offset,sample,all} [--workers N]``: recompute
+  the files of ``data/`` (``make data`` runs ``cuspidal data all``; ``sample`` is
+  ``data/classify_sample.csv``, the reference of :func:`cuspidal.classify_many`).
 
 Every failure is one line on stderr, never a traceback: exit status 2 for bad
 arguments, 3 when the manipulator (or the data) could not be computed.
@@ -15,7 +16,18 @@ import json
 import re
 import sys
 
-from . import __version__, atlas, cad, cellsweep, comparison, examples, offset_atlas, paths, tables
+from . import (
+    __version__,
+    atlas,
+    cad,
+    cellsweep,
+    classify_sample,
+    comparison,
+    examples,
+    offset_atlas,
+    paths,
+    tables,
+)
 from .classify import check_offset_supported, classify
 from .kinematics import Manipulator
 from .tolerances import SUPPORTED_MAX, SUPPORTED_MIN
@@ -77,6 +89,7 @@ DATA_TARGETS = {
     "atlas": lambda workers, progress: atlas.write_atlas(workers=workers, progress=progress),
     "split": lambda workers, progress: [cellsweep.write_split_cells()],
     "offset": lambda workers, progress: [offset_atlas.write_types(workers=workers)],
+    "sample": lambda workers, progress: [classify_sample.write_classify_sample(workers=workers)],
 }
 
 

@@ -349,3 +349,46 @@ TINY = 1e-300
 #: An atlas grid point closer than this to a root of the CAD's polynomials
 #: along its column is on a cell boundary (label 0).
 ATLAS_BOUNDARY_TOL = 1e-12
+
+# --- classify_many (the vectorised classification) -------------------------------
+#: Bound, relative to the sum of the absolute values of its terms, on the
+#: rounding error of evaluating a polynomial of the catalogue
+#: (:mod:`cuspidal.surfaces`; at most 15 terms of degree <= 8, positive
+#: arguments): :func:`cuspidal.classify_many` evaluates them with numpy
+#: products of powers, :func:`cuspidal.classify` with Python floats, and each
+#: is within about 30 roundings (~1e-14) of that sum; ``1e-12`` leaves a
+#: factor 100.  A sign is taken as certain only when ``|p|`` exceeds this
+#: times the sum, and the two evaluations of a distance differ by less.
+BATCH_ROUND_TOL = 1e-12
+#: :func:`cuspidal.classify_many` hands a point to :func:`cuspidal.classify`
+#: when its normalised distance to a surface of degeneracy, computed in numpy
+#: (and widened by :data:`BATCH_ROUND_TOL`), is below this times
+#: :data:`DEGENERACY_TOL`: a margin over the relative difference of the two
+#: evaluations of ``|grad p|`` (about 1e-14 away from a singular point of the
+#: surface), so every point that ``classify`` calls degenerate goes to it.
+BATCH_DEGENERACY_FACTOR = 2.0
+#: Points per block of :func:`cuspidal.classify_many` (not a tolerance: a
+#: memory bound; the powers and monomials of one block fit in the caches).
+BATCH_CHUNK = 65536
+#: Where the largest of ``(1, d3, d4, r2)`` exceeds this times the smallest,
+#: :func:`cuspidal.classify_many` hands the point to :func:`cuspidal.classify`:
+#: on the seeded sample ``data/classify_sample.csv`` the node count of
+#: ``classify`` differs from the closed form at ratios above ``1e4`` (32 of
+#: 1,373 log-uniform points; none below), where ``classify``'s sweep also
+#: fails on some points (``UnresolvedError``); ``1e3`` keeps a factor 10.
+BATCH_RATIO_MAX = 1e3
+#: (``regions="sweep"``, the default) the region sweep of :func:`cuspidal.classify`
+#: reports more regions than the point's topology domain has next to the
+#: surfaces ``cusp_on_z0_minus``, ``cusp_on_z0_plus`` and ``disc_S`` (along one
+#: normal of ``cusp_on_z0_plus``, with no surface crossed: 10 regions at
+#: normalised distance 1e-7, 8 at 1e-6, 5 from 1e-5 on), on the sample at
+#: normalised distances up to 1e-4 times ``|(d3, d4, r2)|`` (65 of the 1,500
+#: near-surface points; none of the 117 between 1e-4 and 1e-3).  Within this
+#: band (relative to ``|(d3, d4, r2)|``) :func:`cuspidal.classify_many` hands
+#: the point to ``classify``, so that its counts are the sweep's.
+BATCH_REGION_BAND = 1e-3
+#: (``regions="sweep"``) ... and so at length ratios (as :data:`BATCH_RATIO_MAX`)
+#: above this: the sweep's counts differ from the domain's on the sample from
+#: ratio 100 on (11 of 231 log-uniform points between 100 and 1000; none of
+#: the 129 below 100, nor of the 7,000 points of the atlas box below it).
+BATCH_REGION_RATIO = 1e2

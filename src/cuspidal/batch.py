@@ -1,0 +1,366 @@
+"""The classification of many manipulators at once: :func:`classify_many`.
+
+Every field of :class:`~cuspidal.classification.Classification` for arrays of
+``(d3, d4, r2)``, from sign conditions, with the certified
+:func:`~cuspidal.classify.classify` wherever a sign is not certain.
+
+The rules (``r3 = 0``)
+----------------------
+Write ``w = d4^2``, ``u = d3^2 + r2^2`` and ``L = [d4 > d3]`` (the singular
+lines ``F1: d3 + d4 cos theta3 = 0`` exist, :mod:`cuspidal.singularities`).
+The sign conditions are read from polynomials of the catalogue
+(:mod:`cuspidal.surfaces`), whose signs are certified by a bound on their
+rounding error, and checked against the closed forms of
+:mod:`cuspidal.criteria`:
+
+* ``Q`` (quaternary, ``d4 > quaternary_bound``): ``disc_S = -Q' w^2 + u Q' w
+  - d3^2 r2^2`` is a quadratic in ``w`` whose roots add up to ``u``, and its
+  root ``quaternary_bound^2 = (u - F / sqrt(Q'))/2`` is the lower one where
+  ``F = u^2 + r2^2 - d3^2`` (the catalogue's ``disc_d4(disc_S)``) is > 0, the
+  upper one where ``F < 0``.  So between the roots (``disc_S > 0``) ``Q = [F >
+  0]``, and outside them ``Q = [2 w > u]`` (above both);
+* ``P = [d4 > z0_plus]``: ``cusp_on_z0_plus = (1 + d3)^2 (z0_plus^2 - w) < 0``;
+  ``M = [d4 > z0_minus]``: ``cusp_on_z0_minus = (1 - d3)^2 (z0_minus^2 - w) < 0``;
+* ``V`` (void, ``d4 < (s2 - s1)/2``) and ``F`` (``d4 > (s1 + s2)/2``):
+  ``nodes_on_z0 = -(w - void^2)(w - nodes_far^2)`` (roots adding up to
+  ``1 + u``) is < 0, with ``2 w < 1 + u`` resp. ``2 w > 1 + u``.
+
+Then ``n_ik_max = 2 + 2 Q``, ``n_cusps`` and ``n_nodes`` are the closed forms
+of :func:`cuspidal.criteria.cusp_count` and :func:`~cuspidal.criteria.n_nodes`
+(in ``P, M, Q, V, F``), ``void = V``, ``cuspidal = n_cusps > 0``, and:
+
+* **crossings** (genericity): on the line ``theta3 = +a`` (``cos a = -d3/d4``,
+  ``sin a = S/d4``, ``S = sqrt(w - d3^2)``) the ``F2`` equation gives ``cos
+  theta2 = -S / (d3 (r2 + S))``, a crossing iff ``S (1 - d3) <= d3 r2``:
+  ``d3 >= 1`` or ``not M``.  On ``theta3 = -a``, ``cos theta2 = -S / (d3 (S -
+  r2))``: a crossing iff ``not P`` (``S < r2``) or ``d3 > 1`` and ``M``
+  (``S > r2``).  With ``k`` the number of lines that cross (each at two points
+  ``theta2 = +-phi``), ``generic = not (L and k > 0)``; ``z0_plus < z0_minus``
+  makes this ``not L or (d3 < 1 and M)``;
+* **aspects**: the curves are graphs over ``theta2`` (two ``F2``, ``2 L``
+  lines), so without crossings the torus is cut into ``2 + 2 L`` bands; a
+  line crossing a curve at ``+-phi`` pinches the band between them twice and
+  cuts a lens off it: ``n_aspects = 2 + 2 L + k`` and, the lens joined through
+  its crossings, ``n_aspects_merged = 2 + 2 L``;
+* **homotopy** (generic and quaternary only, else None): each ``F2`` curve and
+  each line winds once along ``theta2``, class ``(1, 0)``, so ``2(1,0)``
+  without lines and ``4(1,0)`` with them;
+* **regions** (``n_regions``, ``region_counts``): constant on each domain of
+  :func:`cuspidal.criteria.topology_code` with ``lines=True`` (the chapter
+  "After the paper"); the value of a domain is that of ``classify`` at the
+  representative of :func:`cuspidal.criteria.topology_domains` (the paper's
+  method: one test point per domain), computed once.  A point of a domain
+  without a representative goes to ``classify``;
+* ``degenerate`` is None (the degenerate points go to ``classify``).
+
+Certification
+-------------
+A point goes to :func:`~cuspidal.classify.classify` (and gets exactly its
+answer, ``degenerate`` included) when ``r3 != 0``, when its normalised
+distance to a surface of degeneracy (:data:`cuspidal.degeneracy.SURFACES`),
+widened by the rounding bound :data:`~cuspidal.tolerances.BATCH_ROUND_TOL`,
+is below :data:`~cuspidal.tolerances.BATCH_DEGENERACY_FACTOR` times
+:data:`~cuspidal.degeneracy.DEGENERACY_TOL`, when the sign of
+``nodes_on_z0`` or of ``F`` is within that rounding bound, when the closed forms of
+:mod:`cuspidal.criteria` disagree with the signs, or when its domain has no
+representative.  Every other answer is a certified sign condition.
+"""
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+import sympy as sp
+
+from . import criteria, surfaces
+from .classify import check_offset_supported, classify
+from .degeneracy import _DEGENERACY, DEGENERACY_TOL
+from .kinematics import Manipulator
+from .symbolic import SYM
+from .tolerances import (
+    BATCH_CHUNK,
+    BATCH_DEGENERACY_FACTOR,
+    BATCH_RATIO_MAX,
+    BATCH_REGION_BAND,
+    BATCH_REGION_RATIO,
+    BATCH_ROUND_TOL,
+    SUPPORTED_MAX,
+    SUPPORTED_MIN,
+)
+from .validation import check_supported, positive_array, real_array
+
+__all__ = ["FIELDS", "classify_many"]
+
+#: The keys of the result of :func:`classify_many`: the fields of
+#: :class:`~cuspidal.classification.Classification` it computes, then ``fallback``.
+FIELDS = ("n_cusps", "n_nodes", "n_aspects", "n_aspects_merged", "generic", "n_ik_max",
+          "homotopy", "void", "n_regions", "region_counts", "cuspidal", "degenerate")
+
+_INT_FIELDS = ("n_cusps", "n_nodes", "n_aspects", "n_aspects_merged", "n_ik_max", "n_regions")
+_BOOL_FIELDS = ("generic", "void", "cuspidal")
+_STR_FIELDS = ("homotopy", "region_counts", "degenerate")
+
+
+#: The surfaces near which the region sweep of ``classify`` reports more regions than
+#: its domain has (see :data:`~cuspidal.tolerances.BATCH_REGION_BAND`).
+_REGION_SURFACES = ("cusp_on_z0_minus", "cusp_on_z0_plus", "disc_S")
+
+
+@lru_cache(maxsize=None)
+def _design():
+    """The monomials of the catalogue polynomials used here and their coefficient rows.
+
+    Returns ``(exponents, value_rows, euler_rows, degrees, names)``:
+    ``exponents``, an ``(m, 3)`` int array of the monomials ``d3^a d4^b r2^c``;
+    ``value_rows``, ``(14, m)``: applied to the monomials (one matrix product)
+    they give ``p`` and the sum of the absolute values of its terms (the
+    arguments are positive: a bound on the rounding) for each surface of
+    degeneracy, then for ``nodes_on_z0``; ``euler_rows``, ``(36, m)``: for each
+    surface of degeneracy ``x_i dp/dx_i`` (``x = (d3, d4, r2)``) and the sums of
+    the absolute values of their terms; ``degrees``, ``(6, 3)``: the degree of
+    each surface in each variable (``|dp/dx_i| <= deg_i sum|terms| / x_i``);
+    ``names``, the surfaces of degeneracy in order.
+    """
+    gens = (SYM.d3, SYM.d4, SYM.r2)
+    values, euler, degrees, names = [], [], [], []
+    for e in [s.polynomial for s in _DEGENERACY] + [surfaces.surface("nodes_on_z0").polynomial]:
+        terms = dict(sp.Poly(e, *gens).terms())
+        values += [terms, {k: abs(c) for k, c in terms.items()}]
+        euler += [{k: c * k[i] for k, c in terms.items()} for i in range(3)]
+        euler += [{k: abs(c) * k[i] for k, c in terms.items()} for i in range(3)]
+        degrees.append([max(k[i] for k in terms) for i in range(3)])
+    names = tuple(s.name for s in _DEGENERACY)
+    exps = sorted({k for r in values for k in r})
+    col = {k: i for i, k in enumerate(exps)}
+
+    def matrix(rows):
+        out = np.zeros((len(rows), len(exps)))
+        for i, r in enumerate(rows):
+            for k, c in r.items():
+                out[i, col[k]] = float(c)
+        return out
+
+    nd = len(names)
+    return (np.array(exps, dtype=np.int64), matrix(values), matrix(euler[:6 * nd]),
+            np.array(degrees[:nd], dtype=float), names)
+
+
+def _monomials(exps: np.ndarray, d3, d4, r2) -> np.ndarray:
+    """``(m, n)`` array of the monomials ``d3^a d4^b r2^c`` at the points."""
+    top = int(exps.max()) + 1
+    pw = []
+    for v in (d3, d4, r2):
+        p = [np.ones_like(v)]
+        for _ in range(top - 1):
+            p.append(p[-1] * v)
+        pw.append(p)
+    out = np.empty((len(exps), d3.size))
+    for i, (a, b, c) in enumerate(exps):
+        np.multiply(pw[0][a], pw[1][b], out=out[i])
+        out[i] *= pw[2][c]
+    return out
+
+
+@lru_cache(maxsize=None)
+def region_table() -> dict[int, tuple[int, str]]:
+    """``topology_code(lines=True) -> (n_regions, region_counts)`` from ``classify`` at
+    the representative of each domain of :func:`cuspidal.criteria.topology_domains`."""
+    out = {}
+    for d in criteria.topology_domains(n=40, lines=True):
+        c = classify(d.representative)
+        if not c.surfaces_on:
+            out[int(d.code)] = (c.n_regions, ";".join(map(str, c.region_counts)))
+    return out
+
+
+def _near(p, pa, grad_norm, grad_abs, dist):
+    """Points whose distance to ``p = 0``, evaluated here or by ``classify``, may be below
+    ``dist`` (``grad_norm``, ``grad_abs``: a bound on ``|grad p|`` and the rounding of the
+    gradient)."""
+    limit = dist * (grad_norm + BATCH_ROUND_TOL * grad_abs)
+    return np.abs(p) <= limit + BATCH_ROUND_TOL * pa
+
+
+def _signs(d3, d4, r2, sweep: bool):
+    """The sign conditions of one block and the mask of points they do not decide.
+
+    A point is not decided within ``BATCH_DEGENERACY_FACTOR * DEGENERACY_TOL``
+    of a surface of degeneracy and, with ``sweep``, within
+    ``BATCH_REGION_BAND |x|`` of one of :data:`_REGION_SURFACES`.  Two stages:
+    with the bound ``|dp/dx_i| <= deg_i sum|terms| / x_i`` (no gradient
+    evaluated) every point that may be that near is found; at those only the
+    gradient is evaluated and the test of :func:`_near` is made with it.
+    """
+    exps, value_rows, euler_rows, degrees, names = _design()
+    mono = _monomials(exps, d3, d4, r2)
+    v = value_rows @ mono
+    inv = np.stack([1.0 / d3, 1.0 / d4, 1.0 / r2])
+    deg_dist = BATCH_DEGENERACY_FACTOR * DEGENERACY_TOL
+    band = BATCH_REGION_BAND * np.sqrt(d3 * d3 + d4 * d4 + r2 * r2)
+    dist = [np.maximum(band, deg_dist) if sweep and n in _REGION_SURFACES else deg_dist
+            for n in names]
+    maybe = np.zeros(d3.shape, dtype=bool)
+    for j in range(len(names)):
+        p, pa = v[2 * j], v[2 * j + 1]
+        bound = pa * np.sqrt(((degrees[j][:, None] * inv) ** 2).sum(axis=0))
+        maybe |= _near(p, pa, bound, 3.0 * bound, dist[j])
+    hand = np.zeros(d3.shape, dtype=bool)
+    if maybe.any():
+        sub = np.flatnonzero(maybe)
+        e = (euler_rows @ mono[:, sub]).reshape(len(names), 6, sub.size)
+        for j in range(len(names)):
+            g = e[j, :3] * inv[:, sub]
+            ga = (e[j, 3:] * inv[:, sub]).sum(axis=0)
+            dj = dist[j][sub] if np.ndim(dist[j]) else dist[j]
+            hand[sub] |= _near(v[2 * j, sub], v[2 * j + 1, sub], np.sqrt((g * g).sum(axis=0)), ga, dj)
+    lengths = np.stack([d3, d4, r2, np.ones_like(d3)])
+    ratio = lengths.max(axis=0) / lengths.min(axis=0)
+    hand |= ratio > (BATCH_REGION_RATIO if sweep else BATCH_RATIO_MAX)
+    val = {name: v[2 * j] for j, name in enumerate(names)}
+    nodes, nodes_abs = v[-2], v[-1]
+    hand |= np.abs(nodes) <= BATCH_ROUND_TOL * nodes_abs
+    w, u = d4 * d4, d3 * d3 + r2 * r2
+    fold = u * u + r2 * r2 - d3 * d3  # disc_d4(disc_S): > 0 where the quaternary root is the lower
+    hand |= np.abs(fold) <= BATCH_ROUND_TOL * (u * u + r2 * r2 + d3 * d3)
+    quat = np.where(val["disc_S"] > 0, fold > 0, 2.0 * w > u)
+    outer = nodes < 0
+    return {"Q": quat, "P": val["cusp_on_z0_plus"] < 0, "M": val["cusp_on_z0_minus"] < 0,
+            "V": outer & (2.0 * w < 1.0 + u), "F": outer & (2.0 * w > 1.0 + u),
+            "L": d4 > d3}, hand
+
+
+def _block(d3, d4, r2, sweep: bool = True) -> tuple[dict, np.ndarray]:
+    """The fields of one block of ``r3 = 0`` points and the mask to hand to ``classify``."""
+    s, hand = _signs(d3, d4, r2, sweep)
+    Q, P, M, V, F, L = (s[k] for k in "QPMVFL")
+    below = d3 < 1.0
+    n_cusps = np.where(Q, np.where(below, 4 - 2 * P - 2 * M, 4 - 2 * (P & ~M)), 0)
+    n_nodes = 2 * ((Q & V) | F)
+    code = criteria.topology_code(d3, d4, r2, lines=True)
+    mine = 10000 * L + 1000 * Q + 100 * n_cusps + 10 * n_nodes + V
+    hand |= code != mine  # the closed forms disagree with the signs: rounding, let classify decide
+    k = L * (((d3 >= 1.0) | ~M).astype(int) + (~P | ((d3 > 1.0) & M)).astype(int))
+    generic = ~L | (k == 0)
+    table = region_table()
+    codes = np.array(sorted(table), dtype=np.int64)
+    pos = np.clip(np.searchsorted(codes, code), 0, max(len(codes) - 1, 0))
+    known = codes[pos] == code if len(codes) else np.zeros(code.shape, dtype=bool)
+    hand |= ~known
+    n_reg = np.array([table[c][0] for c in codes] or [0], dtype=np.int64)
+    counts = np.array([table[c][1] for c in codes] or [""], dtype=object)
+    homotopy = np.full(d3.shape, None, dtype=object)
+    homotopy[generic & Q & ~L] = "2(1,0)"
+    homotopy[generic & Q & L] = "4(1,0)"
+    out = {
+        "n_cusps": n_cusps.astype(np.int64), "n_nodes": n_nodes.astype(np.int64),
+        "n_aspects": (2 + 2 * L + k).astype(np.int64),
+        "n_aspects_merged": (2 + 2 * L).astype(np.int64),
+        "generic": generic, "n_ik_max": (2 + 2 * Q).astype(np.int64), "homotopy": homotopy,
+        "void": V, "n_regions": n_reg[pos], "region_counts": counts[pos],
+        "cuspidal": n_cusps > 0, "degenerate": np.full(d3.shape, None, dtype=object),
+    }
+    return out, hand
+
+
+def _arguments(d3, d4, r2, r3):
+    arrays = []
+    for name, v in (("d3", d3), ("d4", d4), ("r2", r2)):
+        a = positive_array(name, v)
+        check_supported(name, a)
+        arrays.append(a)
+    off = real_array("r3", r3, "finite real numbers (signed offsets over d2; 0 is the paper's family)")
+    bad = (off != 0.0) & ~((np.abs(off) >= SUPPORTED_MIN) & (np.abs(off) <= SUPPORTED_MAX))
+    if np.any(bad):
+        check_offset_supported(float(off[bad][0]))
+    try:
+        return np.broadcast_arrays(*arrays, off)
+    except ValueError:
+        shapes = ", ".join(f"{n} {np.shape(a)}" for n, a in zip(("d3", "d4", "r2", "r3"),
+                                                               (*arrays, off)))
+        raise ValueError(f"d3, d4, r2, r3 must broadcast to one shape; got {shapes}") from None
+
+
+def classify_many(d3, d4, r2, r3=0.0, *, regions: str = "sweep") -> dict[str, np.ndarray]:
+    """Classify many manipulators: every field of :func:`~cuspidal.classify.classify`, vectorised.
+
+    Parameters
+    ----------
+    d3, d4, r2 : array_like
+        Lengths over ``d2``, broadcast together; each in the supported range
+        ``[1e-5, 1e5]`` (:mod:`cuspidal.tolerances`).
+    r3 : array_like, optional
+        The offset (broadcast).  Where ``r3 != 0`` every point is classified by
+        :func:`~cuspidal.classify.classify` itself, one by one (no closed
+        forms are known with an offset): slow.
+    regions : {"sweep", "domain"}
+        ``"sweep"`` (the default): ``n_regions`` and ``region_counts`` are
+        those of the region sweep of :func:`~cuspidal.classify.classify`,
+        exactly; next to the surfaces ``cusp_on_z0_minus``,
+        ``cusp_on_z0_plus``, ``disc_S`` and at large ratios of the lengths,
+        where the sweep reports more regions than the point's domain has, the
+        point is handed to ``classify``
+        (:data:`~cuspidal.tolerances.BATCH_REGION_BAND`,
+        :data:`~cuspidal.tolerances.BATCH_REGION_RATIO`): a few percent of a
+        box reaching down to small lengths.  ``"domain"``: they are those of
+        the point's topology domain (module docstring) there too, and only
+        the points near a surface of degeneracy or at length ratios above
+        :data:`~cuspidal.tolerances.BATCH_RATIO_MAX` go to ``classify``: much
+        faster, and every other field is still ``classify``'s.
+
+    Returns
+    -------
+    dict of ndarray
+        One array of the broadcast shape per field of
+        :class:`~cuspidal.classification.Classification`, under its name
+        (:data:`FIELDS`): ``int64`` for the counts, ``bool`` for ``generic``,
+        ``void``, ``cuspidal``, and object arrays for ``homotopy`` and
+        ``degenerate`` (a str or None, as in ``Classification``) and
+        ``region_counts`` (the sorted counts joined by ``;``, e.g. ``'0;2;4'``
+        for ``(0, 2, 4)``: ``';'.join(map(str, c.region_counts))``).  The
+        key ``fallback`` (bool) marks the points classified by
+        :func:`~cuspidal.classify.classify` (module docstring).
+
+    Raises
+    ------
+    TypeError
+        If a parameter is not real numbers (e.g. a string, a bool, complex).
+    ValueError
+        If a length is not finite and > 0, or outside ``[1e-5, 1e5]``; if
+        ``r3`` is not finite, or nonzero with ``|r3|`` outside that range; if
+        the shapes do not broadcast (the message names the parameter).
+    UnresolvedError
+        Where :func:`~cuspidal.classify.classify`, called on a point handed to
+        it, raises it.
+
+    Examples
+    --------
+    Table 4 (a), (d) and (h) of the paper:
+
+    >>> c = classify_many([0.21, 1.36, 1.97], [0.05, 0.75, 1.54], [0.1, 0.35, 1.0])
+    >>> c["n_cusps"].tolist(), c["homotopy"].tolist(), c["region_counts"].tolist()
+    ([0, 4, 4], [None, '2(1,0)', '2(1,0)'], ['0;0;2', '0;0;2;4;4', '0;2;4'])
+    """
+    if regions not in ("sweep", "domain"):
+        raise ValueError(f"regions must be 'sweep' or 'domain'; got {regions!r}")
+    a3, a4, a2, off = _arguments(d3, d4, r2, r3)
+    shape = a3.shape
+    f3, f4, f2, fo = (np.ascontiguousarray(a).ravel() for a in (a3, a4, a2, off))
+    n = f3.size
+    out = {k: np.zeros(n, dtype=np.int64) for k in _INT_FIELDS}
+    out.update({k: np.zeros(n, dtype=bool) for k in _BOOL_FIELDS})
+    out.update({k: np.full(n, None, dtype=object) for k in _STR_FIELDS})
+    hand = fo != 0.0
+    zero = np.flatnonzero(~hand)
+    for start in range(0, zero.size, BATCH_CHUNK):
+        idx = zero[start:start + BATCH_CHUNK]
+        vals, h = _block(f3[idx], f4[idx], f2[idx], regions == "sweep")
+        for k in FIELDS:
+            out[k][idx] = vals[k]
+        hand[idx] = h
+    for i in np.flatnonzero(hand):
+        c = classify(Manipulator(float(f3[i]), float(f4[i]), float(f2[i]), float(fo[i])))
+        for k in FIELDS:
+            out[k][i] = getattr(c, k)
+        out["region_counts"][i] = ";".join(map(str, c.region_counts))
+    out["fallback"] = hand
+    return {k: v.reshape(shape) for k, v in out.items()}
