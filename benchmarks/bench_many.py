@@ -28,15 +28,17 @@ def _points(n: int, seed: int = 0) -> np.ndarray:
 
 def main() -> None:
     classify_many(1.0, 1.5, 0.5)  # warm up: the region table of the domains, built once
-    for n in (10**4, 10**6):
-        d3, d4, r2 = _points(n)
-        repeat = 3 if n <= 10**4 else 1
-        t = best_of(lambda: classify_many(d3, d4, r2), repeat=repeat)
-        base = best_of(lambda: criteria.cusp_count(d3, d4, r2), repeat=repeat)
-        share = classify_many(d3, d4, r2)["fallback"].mean() if n <= 10**4 else float("nan")
-        print(f"classify_many, {n:.0e} manipulators of the atlas box: {t:.3f} s "
-              f"({n / t:.3g} per s; {t / base:.1f} x criteria.cusp_count; "
-              f"handed to classify: {share:.2%})")
+    for regions, sizes in (("domain", (10**4, 10**6)), ("sweep", (10**4,))):
+        for n in sizes:
+            d3, d4, r2 = _points(n)
+            repeat = 3 if n <= 10**4 and regions == "domain" else 1
+            t = best_of(lambda: classify_many(d3, d4, r2, regions=regions), repeat=repeat)
+            base = best_of(lambda: criteria.cusp_count(d3, d4, r2), repeat=repeat)
+            share = float(np.mean(classify_many(d3, d4, r2, regions=regions)["fallback"])) \
+                if n <= 10**4 else float("nan")
+            print(f"classify_many(regions={regions!r}), {n:.0e} manipulators of the atlas box: "
+                  f"{t:.3f} s ({n / t:.3g} per s; {t / base:.1f} x criteria.cusp_count; "
+                  f"handed to classify: {share:.2%})")
     d3, d4, r2 = _points(200, seed=1)
     times = []
     for p in zip(d3, d4, r2):

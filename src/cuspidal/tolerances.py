@@ -373,9 +373,10 @@ BATCH_CHUNK = 65536
 #: Where the largest of ``(1, d3, d4, r2)`` exceeds this times the smallest,
 #: :func:`cuspidal.classify_many` hands the point to :func:`cuspidal.classify`:
 #: on the seeded sample ``data/classify_sample.csv`` the node count of
-#: ``classify`` differs from the closed form at ratios above ``1e4`` (32 of
-#: 1,373 log-uniform points; none below), where ``classify``'s sweep also
-#: fails on some points (``UnresolvedError``); ``1e3`` keeps a factor 10.
+#: ``classify`` differs from the closed form at 260 of its log-uniform points,
+#: all at ratios above 2.6e3 (none of the points below; ``classify``'s sweep
+#: also fails, ``UnresolvedError``, on some points above 6e3), so the closed
+#: forms are used only below ``1e3``.
 BATCH_RATIO_MAX = 1e3
 #: (``regions="sweep"``, the default) the region sweep of :func:`cuspidal.classify`
 #: reports more regions than the point's topology domain has next to the
