@@ -73,6 +73,7 @@ import numpy as np
 import sympy as sp
 
 from . import criteria, surfaces
+from .classification import UnresolvedError
 from .classify import check_offset_supported, classify
 from .degeneracy import _DEGENERACY, DEGENERACY_TOL
 from .kinematics import Manipulator
@@ -280,7 +281,8 @@ def _arguments(d3, d4, r2, r3):
         raise ValueError(f"d3, d4, r2, r3 must broadcast to one shape; got {shapes}") from None
 
 
-def classify_many(d3, d4, r2, r3=0.0, *, regions: str = "sweep") -> dict[str, np.ndarray]:
+def classify_many(d3, d4, r2, r3=0.0, *, regions: str = "sweep",
+                  unresolved: str = "raise") -> dict[str, np.ndarray]:
     """Classify many manipulators: every field of :func:`~cuspidal.classify.classify`, vectorised.
 
     Parameters
@@ -306,6 +308,12 @@ def classify_many(d3, d4, r2, r3=0.0, *, regions: str = "sweep") -> dict[str, np
         the points near a surface of degeneracy or at length ratios above
         :data:`~cuspidal.tolerances.BATCH_RATIO_MAX` go to ``classify``: much
         faster, and every other field is still ``classify``'s.
+    unresolved : {"raise", "mark"}
+        Where ``classify``, called on a point handed to it, raises
+        :class:`~cuspidal.classification.UnresolvedError`: raise it
+        (``"raise"``, the default), or mark the point (``"mark"``): its counts
+        ``-1``, its booleans False, its strings None, and its message in the
+        key ``unresolved`` (None at every other point).
 
     Returns
     -------
@@ -318,7 +326,8 @@ def classify_many(d3, d4, r2, r3=0.0, *, regions: str = "sweep") -> dict[str, np
         ``region_counts`` (the sorted counts joined by ``;``, e.g. ``'0;2;4'``
         for ``(0, 2, 4)``: ``';'.join(map(str, c.region_counts))``).  The
         key ``fallback`` (bool) marks the points classified by
-        :func:`~cuspidal.classify.classify` (module docstring).
+        :func:`~cuspidal.classify.classify` (module docstring), the key
+        ``unresolved`` (object) the message of an unresolved point or None.
 
     Raises
     ------
@@ -329,8 +338,8 @@ def classify_many(d3, d4, r2, r3=0.0, *, regions: str = "sweep") -> dict[str, np
         ``r3`` is not finite, or nonzero with ``|r3|`` outside that range; if
         the shapes do not broadcast (the message names the parameter).
     UnresolvedError
-        Where :func:`~cuspidal.classify.classify`, called on a point handed to
-        it, raises it.
+        With ``unresolved="raise"``, where :func:`~cuspidal.classify.classify`,
+        called on a point handed to it, raises it.
 
     Examples
     --------
@@ -342,6 +351,8 @@ def classify_many(d3, d4, r2, r3=0.0, *, regions: str = "sweep") -> dict[str, np
     """
     if regions not in ("sweep", "domain"):
         raise ValueError(f"regions must be 'sweep' or 'domain'; got {regions!r}")
+    if unresolved not in ("raise", "mark"):
+        raise ValueError(f"unresolved must be 'raise' or 'mark'; got {unresolved!r}")
     a3, a4, a2, off = _arguments(d3, d4, r2, r3)
     shape = a3.shape
     f3, f4, f2, fo = (np.ascontiguousarray(a).ravel() for a in (a3, a4, a2, off))
@@ -357,8 +368,21 @@ def classify_many(d3, d4, r2, r3=0.0, *, regions: str = "sweep") -> dict[str, np
         for k in FIELDS:
             out[k][idx] = vals[k]
         hand[idx] = h
+    out["unresolved"] = np.full(n, None, dtype=object)
     for i in np.flatnonzero(hand):
-        c = classify(Manipulator(float(f3[i]), float(f4[i]), float(f2[i]), float(fo[i])))
+        try:
+            c = classify(Manipulator(float(f3[i]), float(f4[i]), float(f2[i]), float(fo[i])))
+        except UnresolvedError as exc:
+            if unresolved == "raise":
+                raise
+            for k in _INT_FIELDS:
+                out[k][i] = -1
+            for k in _BOOL_FIELDS:
+                out[k][i] = False
+            for k in _STR_FIELDS:
+                out[k][i] = None
+            out["unresolved"][i] = str(exc)
+            continue
         for k in FIELDS:
             out[k][i] = getattr(c, k)
         out["region_counts"][i] = ";".join(map(str, c.region_counts))

@@ -10,10 +10,11 @@ __all__ = ["BOX", "CHUNK", "Grid"]
 #: The parameter box ``(lo, hi)`` of ``d3``, ``r2``, ``d4`` (``lo`` excluded).
 BOX = {"d3": (0.0, 2.4), "r2": (0.0, 1.2), "d4": (0.0, 3.0)}
 
-#: Points per dask task (about 10 s of one core): small enough for a
-#: progress bar that moves and for little lost work when a run is killed,
-#: large enough that the scheduler's overhead (~1 ms a task) is negligible.
-CHUNK = 1000
+#: Points per dask task (about a second of one core with
+#: :func:`cuspidal.classify_many`, the CAD labels included): few enough tasks
+#: that the scheduler's overhead (~1 ms a task) is negligible, small enough for
+#: a progress bar that moves and for little lost work when a run is killed.
+CHUNK = 20000
 
 
 @dataclass(frozen=True)

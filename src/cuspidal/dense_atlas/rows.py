@@ -1,7 +1,8 @@
 """The unit of work of the dense atlas: classified rows of grid points (one dask task).
 
-Every point is classified inside its own ``try``: ``UnresolvedError`` and any
-other exception become a ``status`` column, never a crash.
+The points are classified at once by :func:`cuspidal.classify_many`; an
+``UnresolvedError`` of a point it hands to ``classify`` becomes the point's
+``status`` (``unresolved``), never a crash.
 """
 from __future__ import annotations
 
@@ -9,8 +10,7 @@ import time
 
 import numpy as np
 
-from ..classify import classify
-from ..kinematics import Manipulator
+from ..batch import classify_many
 from .grid import BOX, Grid
 from .labels import label_points
 
@@ -30,38 +30,36 @@ COLUMNS = {
 }
 
 
-def _row(idx: int, d3: float, r2: float, d4: float) -> dict:
-    row = {"idx": int(idx), "d3": d3, "r2": r2, "d4": d4, "status": "ok", "n_cusps": -1,
-           "n_ik_max": -1, "generic": -1, "n_aspects": -1, "n_aspects_merged": -1, "n_nodes": -1,
-           "n_regions": -1, "void": -1, "homotopy": "", "region_counts": "", "degenerate": "",
-           "message": ""}
-    try:
-        c = classify(Manipulator(d3=d3, d4=d4, r2=r2))
-    except Exception as exc:  # noqa: BLE001 - every failure is recorded, the run goes on
-        unresolved = type(exc).__name__ == "UnresolvedError"
-        row["status"] = "unresolved" if unresolved else "error"
-        row["message"] = f"{type(exc).__name__}: {exc}"[:300]
-        return row
-    row.update(
-        n_cusps=c.n_cusps, n_ik_max=c.n_ik_max, generic=int(c.generic), n_aspects=c.n_aspects,
-        n_aspects_merged=c.n_aspects_merged, n_nodes=c.n_nodes, n_regions=c.n_regions,
-        void=int(c.void), homotopy=c.homotopy or "",
-        region_counts=";".join(map(str, c.region_counts)), degenerate=c.degenerate or "",
-        status="degenerate" if c.degenerate else "ok",
-    )
-    return row
+#: The integer columns and the field of ``classify_many`` they hold (-1 where unknown).
+_INT_COLUMNS = ("n_cusps", "n_ik_max", "generic", "n_aspects", "n_aspects_merged", "n_nodes",
+                "n_regions", "void")
 
 
 def classify_rows(idx, points) -> dict:
     """Classify ``points`` (rows ``(d3, r2, d4)``, flat grid indices ``idx``): columnar dict.
 
-    The unit of work of a dask task; returns ``{column: list}`` with the
-    columns of :data:`COLUMNS` (labels included).
+    The unit of work of a dask task: one call of :func:`cuspidal.classify_many`
+    (``regions="domain"``: ``n_regions`` and ``region_counts`` are those of the
+    point's topology domain, not the extra regions the sweep of ``classify``
+    reports next to three surfaces; every other column is ``classify``'s), an
+    unresolved point marked (status ``unresolved``, its message kept), never a
+    crash.  Returns ``{column: list}`` with the columns of :data:`COLUMNS`
+    (labels included).
     """
     pts = np.asarray(points, dtype=float).reshape(-1, 3)
-    rows = [_row(i, float(p[0]), float(p[1]), float(p[2])) for i, p in zip(idx, pts)]
+    c = classify_many(pts[:, 0], pts[:, 2], pts[:, 1], regions="domain", unresolved="mark")
+    unresolved = np.array([m is not None for m in c["unresolved"]], dtype=bool)
+    degenerate = np.array([d is not None for d in c["degenerate"]], dtype=bool)
+    status = np.where(unresolved, "unresolved", np.where(degenerate, "degenerate", "ok"))
+    cols = {"idx": [int(i) for i in idx], "d3": pts[:, 0].tolist(), "r2": pts[:, 1].tolist(),
+            "d4": pts[:, 2].tolist(), "status": status.tolist(),
+            "homotopy": [h or "" for h in c["homotopy"]],
+            "region_counts": [r or "" for r in c["region_counts"]],
+            "degenerate": [d or "" for d in c["degenerate"]],
+            "message": [f"UnresolvedError: {m}"[:300] if m else "" for m in c["unresolved"]]}
+    for name in _INT_COLUMNS:
+        cols[name] = np.where(unresolved, -1, c[name].astype(np.int64)).tolist()
     labels = label_points(pts)
-    cols = {name: [r[name] for r in rows] for name in COLUMNS if name not in ("i", "j", "k")}
     cols["i"], cols["j"], cols["k"] = (labels[:, 0].tolist(), labels[:, 1].tolist(),
                                        labels[:, 2].tolist())
     return {name: cols[name] for name in COLUMNS}
