@@ -22,11 +22,6 @@ REAL_ROOT_TOL = 1e-9
 #: ``theta3 = pi``) for :func:`cuspidal.n_ik` when below this times the
 #: largest coefficient: the cancellation error of ``m5 - m2 + m0``.
 COUNT_LEAD_ZERO_TOL = 1e-14
-#: :func:`cuspidal.ik.section_ik` admits a root as a *candidate* when
-#: ``|Im r| <= IK_CANDIDATE_TOL (1 + |r|)``: looser than
-#: :data:`REAL_ROOT_TOL` because every candidate is then polished and kept
-#: only if its forward kinematics hits the point (:data:`IK_RESIDUAL_TOL`).
-IK_CANDIDATE_TOL = 1e-6
 #: A quartic has a *near double root* when a complex root has ``0 < |Im r| <=
 #: AMBIGUOUS_ROOT_TOL (1 + |r|)^2`` or two real roots are closer than that
 #: (``(1 + |t|)^2``: a distance ``dt`` is ``2 dt / (1 + t^2)`` in ``theta3 = 2
@@ -69,7 +64,7 @@ NEWTON_RCOND = 1e-12
 #: A Newton step on ``fk(theta) = p`` longer than this (radians) is refused
 #: by :func:`cuspidal.ik`: a correct lift is already within rounding.
 NEWTON_MAX_STEP = 1e-3
-#: The batched Newton polish of :func:`cuspidal.ik.section_ik` skips
+#: The batched Newton polish of :func:`cuspidal.ik.section_ik` (every ``r3``) skips
 #: configurations with ``|det J|`` below this (no step is defined there).
 NEWTON_DET_TOL = 1e-14
 #: ... and refuses steps longer than this (radians).
@@ -264,6 +259,9 @@ MAX_SWAP_PAIRS = 2000
 #: Entries of :func:`cuspidal.count_cusps` processed at once (not a tolerance:
 #: a memory bound; the Sturm chains of one chunk take about 40 MB).
 COUNT_CHUNK = 65536
+#: Points :func:`cuspidal.cad.locate_cells` locates at once (not a tolerance: a
+#: memory bound; the pairwise root distances of one chunk take about 5 MB).
+LOCATE_CHUNK = 8192
 
 
 # --- separating surfaces, CAD, degeneracy --------------------------------------
@@ -292,6 +290,17 @@ OFFSET_CUSP_LEVEL_TOL = 1e-10
 #: digits, more than the 12 significant digits ``data/cells.csv`` prints.
 ROOT_VALUE_WIDTH = Fraction(1, 10**13)
 
+#: :func:`cuspidal.cad.locate_cells` bounds the rounding errors of its float
+#: roots a priori (Higham's ``gamma_k = k u / (1 - k u)`` for ``k`` roundings:
+#: the coefficients of the CAD's polynomials evaluated at the point, Horner's
+#: rule at a complex root, the product of Smith's inclusion radius) and
+#: multiplies each bound by this factor: the bounds are themselves computed in
+#: doubles (relative errors below ``100 u``, ``u = 2^-53``), so doubling them
+#: keeps them upper bounds with room to spare.  A point whose roots the bound
+#: does not separate goes to the exact :func:`cuspidal.cad.locate_cell`: the
+#: factor costs speed (more fallbacks), never a wrong label.
+LOCATE_ERROR_INFLATION = 2.0
+
 #: Bisections of a ``d3``-interval tried by the sign certificate of a spurious
 #: irrational critical value before giving up (the interval is then not
 #: certified and the critical value is kept as a zone boundary: safe).
@@ -306,8 +315,9 @@ BOX_BISECTION_DEPTH = 8
 SIDE_DISTANCES = (1e-3, 3e-4, 3e-3, 1e-4, 1e-2)
 
 # --- studies (cell sweep, atlas, comparisons, tables) -----------------------------
-#: (dense atlas) A grid point closer than this to a root of a CAD polynomial (relative to
-#: the coordinate) is labelled 0: float roots cannot tell its side.
+#: (explorer slices) A ``d4`` sample closer than this to a float root of a CAD
+#: polynomial is dropped: float roots cannot tell its side.  (The dense atlas's
+#: labels no longer use it: they are exact, :func:`cuspidal.cad.locate_cells`.)
 LABEL_GAP = 1e-9
 
 #: (dense atlas) Relative size of the imaginary part below which a root of a CAD
