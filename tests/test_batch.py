@@ -209,3 +209,27 @@ def test_region_table_from_representatives():
     d = domains[0]
     c = classify(d.representative)
     assert table[d.code] == (c.n_regions, ";".join(map(str, c.region_counts)))
+
+
+def test_cell_key_against_locate_cell():
+    """The key cell (cuspidal.cad.locate_cells) against locate_cell point by point on a
+    seeded sample of the box, with a point on the zone boundary d3 = 1 marked (0, 0, 0)."""
+    from cuspidal.cad import OnBoundaryError, locate_cell
+
+    rng = np.random.default_rng(11)
+    d3, d4, r2 = rng.uniform([0.01, 0.01, 0.01], [2.4, 3.0, 1.2], (40, 3)).T
+    d3[0] = 1.0
+    out = classify_many(d3, d4, r2, cell=True)
+    assert out["cell"].shape == (40, 3)
+    for m in range(40):
+        try:
+            want = locate_cell(d3=float(d3[m]), d4=float(d4[m]), r2=float(r2[m]))
+        except (OnBoundaryError, ValueError):
+            want = (0, 0, 0)
+        assert tuple(out["cell"][m]) == tuple(want), m
+    assert tuple(out["cell"][0]) == (0, 0, 0)
+    grid = classify_many(np.array([[0.21], [1.36]]), np.array([0.05, 0.75]), 0.35, cell=True)
+    assert grid["cell"].shape == (2, 2, 3)
+    assert "cell" not in classify_many(1.0, 1.5, 0.5)
+    with pytest.raises(TypeError, match="cell must be"):
+        classify_many(1.0, 1.5, 0.5, cell="yes")

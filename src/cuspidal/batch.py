@@ -73,6 +73,7 @@ import numpy as np
 import sympy as sp
 
 from . import criteria, surfaces
+from .cad import locate_cells
 from .classification import UnresolvedError
 from .classify import check_offset_supported, classify
 from .degeneracy import _DEGENERACY, DEGENERACY_TOL
@@ -281,8 +282,8 @@ def _arguments(d3, d4, r2, r3):
         raise ValueError(f"d3, d4, r2, r3 must broadcast to one shape; got {shapes}") from None
 
 
-def classify_many(d3, d4, r2, r3=0.0, *, regions: str = "sweep",
-                  unresolved: str = "raise") -> dict[str, np.ndarray]:
+def classify_many(d3, d4, r2, r3=0.0, *, regions: str = "sweep", unresolved: str = "raise",
+                  cell: bool = False) -> dict[str, np.ndarray]:
     """Classify many manipulators: every field of :func:`~cuspidal.classify.classify`, vectorised.
 
     Parameters
@@ -314,6 +315,12 @@ def classify_many(d3, d4, r2, r3=0.0, *, regions: str = "sweep",
         (``"raise"``, the default), or mark the point (``"mark"``): its counts
         ``-1``, its booleans False, its strings None, and its message in the
         key ``unresolved`` (None at every other point).
+    cell : bool
+        Also the key ``cell``: the label ``(i, j, k)`` of the CAD cell of
+        each point (``r3`` ignored), from :func:`cuspidal.cad.locate_cells`,
+        ``(0, 0, 0)`` for a point on a cell boundary (its ``BOUNDARY_LABEL``).
+        Off by default: on points drawn at random (each its own ``(d3, r2)``
+        column) it costs far more than the classification.
 
     Returns
     -------
@@ -327,7 +334,8 @@ def classify_many(d3, d4, r2, r3=0.0, *, regions: str = "sweep",
         for ``(0, 2, 4)``: ``';'.join(map(str, c.region_counts))``).  The
         key ``fallback`` (bool) marks the points classified by
         :func:`~cuspidal.classify.classify` (module docstring), the key
-        ``unresolved`` (object) the message of an unresolved point or None.
+        ``unresolved`` (object) the message of an unresolved point or None;
+        with ``cell``, the key ``cell``: ``int64`` of shape ``(*shape, 3)``.
 
     Raises
     ------
@@ -351,6 +359,8 @@ def classify_many(d3, d4, r2, r3=0.0, *, regions: str = "sweep",
     """
     if regions not in ("sweep", "domain"):
         raise ValueError(f"regions must be 'sweep' or 'domain'; got {regions!r}")
+    if not isinstance(cell, (bool, np.bool_)):
+        raise TypeError(f"cell must be True or False; got {cell!r}")
     if unresolved not in ("raise", "mark"):
         raise ValueError(f"unresolved must be 'raise' or 'mark'; got {unresolved!r}")
     a3, a4, a2, off = _arguments(d3, d4, r2, r3)
@@ -387,4 +397,8 @@ def classify_many(d3, d4, r2, r3=0.0, *, regions: str = "sweep",
             out[k][i] = getattr(c, k)
         out["region_counts"][i] = ";".join(map(str, c.region_counts))
     out["fallback"] = hand
-    return {k: v.reshape(shape) for k, v in out.items()}
+    result = {k: v.reshape(shape) for k, v in out.items()}
+    if cell:
+        labels = locate_cells(d3=f3, d4=f4, r2=f2, on_boundary="mark")
+        result["cell"] = labels.reshape((*shape, 3))
+    return result
