@@ -36,7 +36,7 @@ help:
 	@echo "make pdf        the whole book as one PDF -> $(PDF) (installs TeX Live with apt if missing)"
 	@echo "make data       recompute data/ (CAD cells, Table 4, the cell sweep, the atlas, the split cells; ~10 min)"
 	@echo "make bench      time the library's hot paths (classify, count_cusps, classify with r3)"
-	@echo "make atlas      dense atlas of the parameter box on dask (ATLAS_N=100: 10^6 points, about 7 min on 2 loaded cores, most of it the CAD labels)"
+	@echo "make atlas      dense atlas of the parameter box on dask (ATLAS_N=100: 10^6 points, about 2.5 min on 2 loaded cores)"
 	@echo "make explorer   recompute the explorer page's static data in book/explorer (~5 min)"
 	@echo "make lock       recompile requirements.txt from pyproject.toml"
 	@echo "make clean      remove build products (keeps .venv)"

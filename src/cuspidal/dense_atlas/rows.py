@@ -12,7 +12,6 @@ import numpy as np
 
 from ..batch import classify_many
 from .grid import BOX, Grid
-from .labels import label_points
 
 __all__ = ["COLUMNS", "classify_rows", "grid_task", "single_process_rate"]
 
@@ -43,11 +42,12 @@ def classify_rows(idx, points) -> dict:
     point's topology domain, not the extra regions the sweep of ``classify``
     reports next to three surfaces; every other column is ``classify``'s), an
     unresolved point marked (status ``unresolved``, its message kept), never a
-    crash.  Returns ``{column: list}`` with the columns of :data:`COLUMNS`
-    (labels included).
+    crash; the CAD cell labels are those of :func:`cuspidal.cad.locate_cells`
+    (``(0, 0, 0)`` on a boundary).  Returns ``{column: list}`` with the columns
+    of :data:`COLUMNS` (labels included).
     """
     pts = np.asarray(points, dtype=float).reshape(-1, 3)
-    c = classify_many(pts[:, 0], pts[:, 2], pts[:, 1], regions="domain", unresolved="mark")
+    c = classify_many(pts[:, 0], pts[:, 2], pts[:, 1], regions="domain", unresolved="mark", cell=True)
     unresolved = np.array([m is not None for m in c["unresolved"]], dtype=bool)
     degenerate = np.array([d is not None for d in c["degenerate"]], dtype=bool)
     status = np.where(unresolved, "unresolved", np.where(degenerate, "degenerate", "ok"))
@@ -59,7 +59,7 @@ def classify_rows(idx, points) -> dict:
             "message": [f"UnresolvedError: {m}"[:300] if m else "" for m in c["unresolved"]]}
     for name in _INT_COLUMNS:
         cols[name] = np.where(unresolved, -1, c[name].astype(np.int64)).tolist()
-    labels = label_points(pts)
+    labels = c["cell"]
     cols["i"], cols["j"], cols["k"] = (labels[:, 0].tolist(), labels[:, 1].tolist(),
                                        labels[:, 2].tolist())
     return {name: cols[name] for name in COLUMNS}
