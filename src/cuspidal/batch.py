@@ -50,7 +50,13 @@ of :func:`cuspidal.criteria.cusp_count` and :func:`~cuspidal.criteria.n_nodes`
   "After the paper"); the value of a domain is that of ``classify`` at the
   representative of :func:`cuspidal.criteria.topology_domains` (the paper's
   method: one test point per domain), computed once.  A point of a domain
-  without a representative goes to ``classify``;
+  without a representative goes to ``classify``.  The region sweep of
+  ``classify`` itself reports *more* regions than its domain has next to
+  ``cusp_on_z0_minus``, ``cusp_on_z0_plus`` and ``disc_S`` (up to a relative
+  distance of about 1e-4; along one normal, with no surface crossed, 10, 8,
+  then 5 regions) and at large ratios of the lengths: with ``regions="sweep"``
+  (the default) those points go to ``classify``, with ``regions="domain"``
+  they get the domain's counts;
 * ``degenerate`` is None (the degenerate points go to ``classify``).
 
 Certification
@@ -62,33 +68,33 @@ widened by the rounding bound :data:`~cuspidal.tolerances.BATCH_ROUND_TOL`,
 is below :data:`~cuspidal.tolerances.BATCH_DEGENERACY_FACTOR` times
 :data:`~cuspidal.degeneracy.DEGENERACY_TOL`, when the sign of
 ``nodes_on_z0`` or of ``F`` is within that rounding bound, when the closed forms of
-:mod:`cuspidal.criteria` disagree with the signs, or when its domain has no
-representative.  Every other answer is a certified sign condition.
+:mod:`cuspidal.criteria` disagree with the signs, when its domain has no
+representative, or when the largest of ``(1, d3, d4, r2)`` exceeds
+:data:`~cuspidal.tolerances.BATCH_RATIO_MAX` times the smallest (there the node
+count of ``classify`` departs from the closed form); with ``regions="sweep"``
+also within :data:`~cuspidal.tolerances.BATCH_REGION_BAND` of the three surfaces
+above or beyond the ratio :data:`~cuspidal.tolerances.BATCH_REGION_RATIO`.
+Every other answer is a certified sign condition.  Those two bands and the
+ratios are read from the seeded sample ``data/classify_sample.csv``
+(:mod:`cuspidal.classify_sample`), not proved: they mark where ``classify``
+itself departs from the closed forms.
+
+With ``cell=True`` the key ``cell`` is the CAD cell label of
+:func:`cuspidal.cad.locate_cells`.
 """
 from __future__ import annotations
 
 from functools import lru_cache
 
 import numpy as np
-import sympy as sp
 
-from . import criteria, surfaces
+from . import criteria
+from .batch_signs import signs
 from .cad import locate_cells
 from .classification import UnresolvedError
 from .classify import check_offset_supported, classify
-from .degeneracy import _DEGENERACY, DEGENERACY_TOL
 from .kinematics import Manipulator
-from .symbolic import SYM
-from .tolerances import (
-    BATCH_CHUNK,
-    BATCH_DEGENERACY_FACTOR,
-    BATCH_RATIO_MAX,
-    BATCH_REGION_BAND,
-    BATCH_REGION_RATIO,
-    BATCH_ROUND_TOL,
-    SUPPORTED_MAX,
-    SUPPORTED_MIN,
-)
+from .tolerances import BATCH_CHUNK, SUPPORTED_MAX, SUPPORTED_MIN
 from .validation import check_supported, positive_array, real_array
 
 __all__ = ["FIELDS", "classify_many"]
@@ -103,66 +109,6 @@ _BOOL_FIELDS = ("generic", "void", "cuspidal")
 _STR_FIELDS = ("homotopy", "region_counts", "degenerate")
 
 
-#: The surfaces near which the region sweep of ``classify`` reports more regions than
-#: its domain has (see :data:`~cuspidal.tolerances.BATCH_REGION_BAND`).
-_REGION_SURFACES = ("cusp_on_z0_minus", "cusp_on_z0_plus", "disc_S")
-
-
-@lru_cache(maxsize=None)
-def _design():
-    """The monomials of the catalogue polynomials used here and their coefficient rows.
-
-    Returns ``(exponents, value_rows, euler_rows, degrees, names)``:
-    ``exponents``, an ``(m, 3)`` int array of the monomials ``d3^a d4^b r2^c``;
-    ``value_rows``, ``(14, m)``: applied to the monomials (one matrix product)
-    they give ``p`` and the sum of the absolute values of its terms (the
-    arguments are positive: a bound on the rounding) for each surface of
-    degeneracy, then for ``nodes_on_z0``; ``euler_rows``, ``(36, m)``: for each
-    surface of degeneracy ``x_i dp/dx_i`` (``x = (d3, d4, r2)``) and the sums of
-    the absolute values of their terms; ``degrees``, ``(6, 3)``: the degree of
-    each surface in each variable (``|dp/dx_i| <= deg_i sum|terms| / x_i``);
-    ``names``, the surfaces of degeneracy in order.
-    """
-    gens = (SYM.d3, SYM.d4, SYM.r2)
-    values, euler, degrees, names = [], [], [], []
-    for e in [s.polynomial for s in _DEGENERACY] + [surfaces.surface("nodes_on_z0").polynomial]:
-        terms = dict(sp.Poly(e, *gens).terms())
-        values += [terms, {k: abs(c) for k, c in terms.items()}]
-        euler += [{k: c * k[i] for k, c in terms.items()} for i in range(3)]
-        euler += [{k: abs(c) * k[i] for k, c in terms.items()} for i in range(3)]
-        degrees.append([max(k[i] for k in terms) for i in range(3)])
-    names = tuple(s.name for s in _DEGENERACY)
-    exps = sorted({k for r in values for k in r})
-    col = {k: i for i, k in enumerate(exps)}
-
-    def matrix(rows):
-        out = np.zeros((len(rows), len(exps)))
-        for i, r in enumerate(rows):
-            for k, c in r.items():
-                out[i, col[k]] = float(c)
-        return out
-
-    nd = len(names)
-    return (np.array(exps, dtype=np.int64), matrix(values), matrix(euler[:6 * nd]),
-            np.array(degrees[:nd], dtype=float), names)
-
-
-def _monomials(exps: np.ndarray, d3, d4, r2) -> np.ndarray:
-    """``(m, n)`` array of the monomials ``d3^a d4^b r2^c`` at the points."""
-    top = int(exps.max()) + 1
-    pw = []
-    for v in (d3, d4, r2):
-        p = [np.ones_like(v)]
-        for _ in range(top - 1):
-            p.append(p[-1] * v)
-        pw.append(p)
-    out = np.empty((len(exps), d3.size))
-    for i, (a, b, c) in enumerate(exps):
-        np.multiply(pw[0][a], pw[1][b], out=out[i])
-        out[i] *= pw[2][c]
-    return out
-
-
 @lru_cache(maxsize=None)
 def region_table() -> dict[int, tuple[int, str]]:
     """``topology_code(lines=True) -> (n_regions, region_counts)`` from ``classify`` at
@@ -175,65 +121,9 @@ def region_table() -> dict[int, tuple[int, str]]:
     return out
 
 
-def _near(p, pa, grad_norm, grad_abs, dist):
-    """Points whose distance to ``p = 0``, evaluated here or by ``classify``, may be below
-    ``dist`` (``grad_norm``, ``grad_abs``: a bound on ``|grad p|`` and the rounding of the
-    gradient)."""
-    limit = dist * (grad_norm + BATCH_ROUND_TOL * grad_abs)
-    return np.abs(p) <= limit + BATCH_ROUND_TOL * pa
-
-
-def _signs(d3, d4, r2, sweep: bool):
-    """The sign conditions of one block and the mask of points they do not decide.
-
-    A point is not decided within ``BATCH_DEGENERACY_FACTOR * DEGENERACY_TOL``
-    of a surface of degeneracy and, with ``sweep``, within
-    ``BATCH_REGION_BAND |x|`` of one of :data:`_REGION_SURFACES`.  Two stages:
-    with the bound ``|dp/dx_i| <= deg_i sum|terms| / x_i`` (no gradient
-    evaluated) every point that may be that near is found; at those only the
-    gradient is evaluated and the test of :func:`_near` is made with it.
-    """
-    exps, value_rows, euler_rows, degrees, names = _design()
-    mono = _monomials(exps, d3, d4, r2)
-    v = value_rows @ mono
-    inv = np.stack([1.0 / d3, 1.0 / d4, 1.0 / r2])
-    deg_dist = BATCH_DEGENERACY_FACTOR * DEGENERACY_TOL
-    band = BATCH_REGION_BAND * np.sqrt(d3 * d3 + d4 * d4 + r2 * r2)
-    dist = [np.maximum(band, deg_dist) if sweep and n in _REGION_SURFACES else deg_dist
-            for n in names]
-    maybe = np.zeros(d3.shape, dtype=bool)
-    for j in range(len(names)):
-        p, pa = v[2 * j], v[2 * j + 1]
-        bound = pa * np.sqrt(((degrees[j][:, None] * inv) ** 2).sum(axis=0))
-        maybe |= _near(p, pa, bound, 3.0 * bound, dist[j])
-    hand = np.zeros(d3.shape, dtype=bool)
-    if maybe.any():
-        sub = np.flatnonzero(maybe)
-        e = (euler_rows @ mono[:, sub]).reshape(len(names), 6, sub.size)
-        for j in range(len(names)):
-            g = e[j, :3] * inv[:, sub]
-            ga = (e[j, 3:] * inv[:, sub]).sum(axis=0)
-            dj = dist[j][sub] if np.ndim(dist[j]) else dist[j]
-            hand[sub] |= _near(v[2 * j, sub], v[2 * j + 1, sub], np.sqrt((g * g).sum(axis=0)), ga, dj)
-    lengths = np.stack([d3, d4, r2, np.ones_like(d3)])
-    ratio = lengths.max(axis=0) / lengths.min(axis=0)
-    hand |= ratio > (BATCH_REGION_RATIO if sweep else BATCH_RATIO_MAX)
-    val = {name: v[2 * j] for j, name in enumerate(names)}
-    nodes, nodes_abs = v[-2], v[-1]
-    hand |= np.abs(nodes) <= BATCH_ROUND_TOL * nodes_abs
-    w, u = d4 * d4, d3 * d3 + r2 * r2
-    fold = u * u + r2 * r2 - d3 * d3  # disc_d4(disc_S): > 0 where the quaternary root is the lower
-    hand |= np.abs(fold) <= BATCH_ROUND_TOL * (u * u + r2 * r2 + d3 * d3)
-    quat = np.where(val["disc_S"] > 0, fold > 0, 2.0 * w > u)
-    outer = nodes < 0
-    return {"Q": quat, "P": val["cusp_on_z0_plus"] < 0, "M": val["cusp_on_z0_minus"] < 0,
-            "V": outer & (2.0 * w < 1.0 + u), "F": outer & (2.0 * w > 1.0 + u),
-            "L": d4 > d3}, hand
-
-
 def _block(d3, d4, r2, sweep: bool = True) -> tuple[dict, np.ndarray]:
     """The fields of one block of ``r3 = 0`` points and the mask to hand to ``classify``."""
-    s, hand = _signs(d3, d4, r2, sweep)
+    s, hand = signs(d3, d4, r2, sweep)
     Q, P, M, V, F, L = (s[k] for k in "QPMVFL")
     below = d3 < 1.0
     n_cusps = np.where(Q, np.where(below, 4 - 2 * P - 2 * M, 4 - 2 * (P & ~M)), 0)
