@@ -4,8 +4,9 @@
   manipulator (``--r3``: the offset of the paper's future work, default 0);
 * ``cuspidal classify --csv FILE [--out FILE] [--quiet]``: classify a CSV file
   of designs, one output row per good input row (:mod:`cuspidal.csv_classify`);
-* ``cuspidal data {cells,table4,sweep,atlas,split,offset,all} [--workers N]``: recompute
-  the files of ``data/`` (``make data`` runs ``cuspidal data all``).
+* ``cuspidal data {cells,table4,sweep,atlas,split,offset,sample,all} [--workers N]``: recompute
+  the files of ``data/`` (``make data`` runs ``cuspidal data all``; ``sample`` is
+  ``data/classify_sample.csv``, the reference of :func:`cuspidal.classify_many`).
 
 Every failure is one line on stderr, never a traceback: exit status 2 for bad
 arguments (with ``--csv``: also a missing, unreadable or empty file, or a bad
@@ -22,7 +23,19 @@ import os
 import re
 import sys
 
-from . import __version__, atlas, cad, cellsweep, comparison, csv_classify, examples, offset_atlas, paths, tables
+from . import (
+    __version__,
+    atlas,
+    cad,
+    cellsweep,
+    classify_sample,
+    comparison,
+    csv_classify,
+    examples,
+    offset_atlas,
+    paths,
+    tables,
+)
 from .classify import classify
 from .csv_classify import NUMBER, parse_length, parse_offset
 from .kinematics import Manipulator
@@ -87,6 +100,7 @@ DATA_TARGETS = {
     "atlas": lambda workers, progress: atlas.write_atlas(workers=workers, progress=progress),
     "split": lambda workers, progress: [cellsweep.write_split_cells()],
     "offset": lambda workers, progress: [offset_atlas.write_types(workers=workers)],
+    "sample": lambda workers, progress: [classify_sample.write_classify_sample(workers=workers)],
 }
 
 
