@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 import numbers
 from fractions import Fraction
+from functools import lru_cache
 
 import numpy as np
 import sympy as sp
@@ -65,14 +66,31 @@ def _exact(v, name: str) -> Fraction:
     return q
 
 
-def _count_below(level_polys: dict, var: str, fixed: dict, x: Fraction, what: str, level: int) -> int:
+#: How many fibres :func:`_fibre` keeps: a sweep along one column of the CAD
+#: (the same ``d3``, or the same ``(d3, r2)``) isolates the roots of its stack once.
+_FIBRE_CACHE = 256
+
+
+@lru_cache(maxsize=_FIBRE_CACHE)
+def _fibre(level: int, fixed: tuple) -> tuple:
+    """The stack of ``level`` (2: in ``r2`` over ``d3``; 3: in ``d4`` over ``(d3, r2)``) at the
+    exact point ``fixed`` (``((name, Fraction), ...)``): ``((Root, specialised Poly), ...)``.
+
+    A pure function of exact rationals, cached: the roots and the polynomials are the same
+    at every call (:func:`.roots.stack` raises the same ``ValueError`` each time, uncached).
+    """
+    c = cad()
+    level_polys, var = (c.level2_flint, "r2") if level == 2 else (c.level3_flint, "d4")
+    at = dict(fixed)
+    return tuple((r, specialise(level_polys[r.name], at, var)) for r in stack(level_polys, var, at))
+
+
+def _count_below(level: int, fixed: dict, x: Fraction, what: str) -> int:
     """Number of distinct positive roots below ``x`` (:class:`OnBoundaryError` if ``x`` is one)."""
-    roots = stack(level_polys, var, fixed)
     xr = sp.Rational(x.numerator, x.denominator)
     count = 0
-    for r in roots:
+    for r, p in _fibre(level, tuple(fixed.items())):
         lo, hi = r.lo, r.hi
-        p = specialise(level_polys[r.name], fixed, var)
         while lo <= x <= hi:
             if p.eval(xr) == 0:
                 raise OnBoundaryError(f"{what}: the point lies on the surface {r.name} (a cell boundary)",
@@ -139,10 +157,9 @@ def locate_cell(*args, d3=None, d4=None, r2=None) -> tuple[int, int, int]:
         raise TypeError(f"locate_cell needs d3=, d4= and r2=; missing {', '.join(missing)}")
     x3, x2, x4 = _exact(d3, "d3"), _exact(r2, "r2"), _exact(d4, "d4")
     i = _zone(x3, d3)
-    c = cad()
     try:
-        j = 1 + _count_below(c.level2_flint, "r2", {"d3": x3}, x2, "r2", 2)
-        k = 1 + _count_below(c.level3_flint, "d4", {"d3": x3, "r2": x2}, x4, "d4", 3)
+        j = 1 + _count_below(2, {"d3": x3}, x2, "r2")
+        k = 1 + _count_below(3, {"d3": x3, "r2": x2}, x4, "d4")
     except OnBoundaryError as exc:
         raise OnBoundaryError(f"({d3!r}, {r2!r}, {d4!r}) is on a cell boundary: {exc}",
                               exc.surface, exc.level) from None
