@@ -1,6 +1,8 @@
 """The joint-space square of one manipulator (paper, Figure 5, left)."""
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.colors import ListedColormap
@@ -9,7 +11,7 @@ from scipy import ndimage
 
 from ..kinematics import Manipulator
 from ..numerics import UnionFind, wrap
-from ..singularities import crossing_points, f1_theta3, singular_curves
+from ..singularities import crossing_points, f1_theta3
 from .style import (
     ASPECT_LABEL_GID,
     ASPECT_PALETTE,
@@ -95,10 +97,11 @@ def _marker_points(m: Manipulator) -> np.ndarray:
     return wrap(np.concatenate(pts))
 
 
-def _shade_aspects(m: Manipulator, ax, n_grid: int, label_aspects: bool) -> None:
-    """Shade the strict aspects (:func:`aspect_grid`), one light colour each,
-    labelled ``A1, A2, ...`` with the sign of ``det J``, away from the markers
-    (cusp configurations, crossings) where the aspect leaves room."""
+@functools.lru_cache(maxsize=32)
+def _aspect_layout(m: Manipulator, n_grid: int) -> tuple[np.ndarray, list, dict, dict]:
+    """The strict aspects of ``m`` on the grid (:func:`aspect_grid`, read-only), their
+    order (``A1, A2, ...`` from left to right), centres and label places: computed
+    once per manipulator (a figure and an overview of the same manipulator share them)."""
     labels, t = aspect_grid(m, n_grid)
     values = np.unique(labels)
     # one light colour per aspect, numbered A1, A2, ... from left to right
@@ -147,6 +150,15 @@ def _shade_aspects(m: Manipulator, ax, n_grid: int, label_aspects: bool) -> None
                 break
         tc = t[::step]
     order = sorted(values, key=lambda v: (round(centre[v][0], 1), centre[v][1]))
+    labels.setflags(write=False)
+    return labels, order, centre, place
+
+
+def _shade_aspects(m: Manipulator, ax, n_grid: int, label_aspects: bool) -> None:
+    """Shade the strict aspects (:func:`aspect_grid`), one light colour each,
+    labelled ``A1, A2, ...`` with the sign of ``det J``, away from the markers
+    (cusp configurations, crossings) where the aspect leaves room."""
+    labels, order, centre, place = _aspect_layout(m, int(n_grid))
     index = np.zeros(labels.max() + 1, dtype=int)
     for k, v in enumerate(order):
         index[v] = k
@@ -166,7 +178,7 @@ def _shade_aspects(m: Manipulator, ax, n_grid: int, label_aspects: bool) -> None
 def _draw_singular_curves(m: Manipulator, ax, handles: list) -> None:
     """The F2 curves solid (one colour per branch) and the F1 lines dashed."""
     seen = set()
-    for curve in singular_curves(m):
+    for curve in _computed(m, "singular"):
         if curve.factor == "F1":
             style = dict(color=F1_COLOUR, linestyle="--", linewidth=1.8)
             label = "F\u2081 = 0"

@@ -3,6 +3,8 @@ side-by-side figure.
 """
 from __future__ import annotations
 
+import functools
+
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
@@ -82,6 +84,12 @@ def auto_inset(m: Manipulator, frac: float = 0.12) -> tuple[float, float, float,
     frac : float
         Size threshold, as a fraction of the section's size.
     """
+    return _auto_inset(m, float(frac))
+
+
+@functools.lru_cache(maxsize=32)
+def _auto_inset(m: Manipulator, frac: float) -> tuple[float, float, float, float] | None:
+    """:func:`auto_inset`, computed once per manipulator (a figure and an overview share it)."""
     pts = np.concatenate(_computed(m, "curves"))
     size = float(max(np.ptp(pts[:, 0]), np.ptp(pts[:, 1])))
     boxes = []

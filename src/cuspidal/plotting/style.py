@@ -20,7 +20,7 @@ from .. import paths
 from ..cusps import cusp_points
 from ..nodes import node_points
 from ..regions import workspace_regions
-from ..singularities import critical_curves
+from ..singularities import critical_curves, singular_curves
 
 __all__ = [
     "BOOK_STYLE",
@@ -118,11 +118,12 @@ ASPECT_LABEL_GID = "aspect-label"
 REGION_LABEL_GID = "region-label"
 
 
-@functools.lru_cache(maxsize=32)
+@functools.lru_cache(maxsize=160)
 def _computed(m, what: str):
-    """``what(m)`` for the library results drawn here, computed once per manipulator."""
+    """``what(m)`` for the library results drawn here, computed once per manipulator
+    (room for the five results of 32 manipulators: a chapter's figures and its overview)."""
     fn = {"regions": workspace_regions, "cusps": cusp_points,
-          "nodes": node_points, "curves": critical_curves}[what]
+          "nodes": node_points, "curves": critical_curves, "singular": singular_curves}[what]
     return fn(m)
 
 
