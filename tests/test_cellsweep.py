@@ -46,6 +46,15 @@ def test_cells_csv_is_the_cad(cells):
     assert paths.data_file("cells.csv").read_text(encoding="utf-8") == text
 
 
+def test_read_cells_are_the_cad(cells):
+    """read_cells gives the labels and the exact sample points of cad.cells()."""
+    rows = cellsweep.read_cells()
+    assert [r["label"] for r in rows] == [c.label for c in cells]
+    for r, c in zip(rows, cells):
+        assert (r["d3_exact"], r["r2_exact"], r["d4_exact"]) == (c.d3_exact, c.r2_exact, c.d4_exact)
+        assert float(r["d3_exact"]) == c.d3 and float(r["d4_exact"]) == c.d4
+
+
 # --- data/classification.csv ---------------------------------------------------
 
 @pytest.mark.slow

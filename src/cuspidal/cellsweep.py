@@ -42,7 +42,7 @@ __all__ = [
     "PROPERTIES", "CLASSIFICATION_COLUMNS", "SAMPLE_COLUMNS", "HOMOGENEITY_COLUMNS",
     "DEFAULT_SEED", "DEFAULT_N", "FIBRE_CAPS", "UNRESOLVED",
     "class_label", "classification_row", "surface_distances",
-    "representative_issues", "cad_cells", "classify_cells", "cell_fibres", "draw_samples",
+    "representative_issues", "cad_cells", "read_cells", "classify_cells", "cell_fibres", "draw_samples",
     "sweep", "homogeneity", "SPLIT_COLUMNS", "SPLIT_PROPERTIES", "write_split_cells",
     "mixed_cells",
 ]
@@ -137,6 +137,25 @@ def representative_issues(d3: float, d4: float, r2: float, tol: float = REPRESEN
 def cad_cells() -> list[cad.Cell]:
     """The cells of :func:`cuspidal.cad.cells`, sorted by label."""
     return sorted(cad.cells(), key=lambda c: c.label)
+
+
+def read_cells() -> list[dict[str, object]]:
+    """The cells of :func:`cuspidal.cad.cells` as ``cuspidal data cells`` wrote them
+    (``data/cells.csv``; the tests compare the file byte for byte with the CAD).
+
+    For a chapter that needs the cells (their labels, their exact sample
+    points) but not the derivation of the CAD, which takes seconds.  One dict
+    per cell, sorted by label: the columns of the file as text, with
+    ``label`` ``(i, j, k)`` (ints) and ``d3_exact``, ``r2_exact``,
+    ``d4_exact`` as :class:`~fractions.Fraction`, equal to those of the
+    :class:`~cuspidal.cad.Cell`.
+    """
+    rows = tables.read_csv(paths.data_file("cells.csv"))
+    for r in rows:
+        r["label"] = (int(r["i"]), int(r["j"]), int(r["k"]))
+        for v in ("d3", "r2", "d4"):
+            r[f"{v}_exact"] = Fraction(r[f"{v}_exact"])
+    return sorted(rows, key=lambda r: r["label"])
 
 
 def _in_cell(label: tuple[int, int, int], d3: float, r2: float, d4: float) -> bool:
