@@ -155,3 +155,53 @@ def test_a_box_inside_one_cell_reaches_only_it():
     # a box of width 0.0001 around a point well inside (3,1,6) (Table 4 (f))
     box = box_cells("1.1100", "1.4000", "0.1300")
     assert box.cells == ((3, 1, 6),) and c.label == (3, 1, 6)
+
+
+# --- data/rounding_boxes.csv ----------------------------------------------------------
+
+def _stored_box_lines() -> list[str]:
+    return paths.data_file("rounding_boxes.csv").read_text(encoding="utf-8").splitlines()
+
+
+def test_rounding_boxes_csv_one_box_recomputed():
+    """A seeded row of Table 4: its rows of the file are rounding_box_cells, recomputed,
+    and read_rounding_boxes gives the same RoundingBox."""
+    from cuspidal import tables
+    from cuspidal.examples import (ROUNDING_BOX_COLUMNS, read_rounding_boxes, rounding_box_cells,
+                                   rounding_box_rows)
+
+    stored = read_rounding_boxes()
+    assert sorted(stored) == [p.label for p in printed_points()]
+    fig = str(np.random.default_rng(2003).choice(sorted(stored)))
+    text = tables.csv_text(rounding_box_rows([fig]), ROUNDING_BOX_COLUMNS).splitlines()
+    assert text[0] == _stored_box_lines()[0]
+    assert text[1:] == [ln for ln in _stored_box_lines()[1:] if ln.startswith(f"{fig},")]
+    assert stored[fig] == rounding_box_cells(fig)
+
+
+def test_rounding_boxes_csv_witnesses_located():
+    """Seeded stored witnesses lie in their box and, located exactly, in their cell."""
+    from cuspidal import cad
+    from cuspidal.examples import read_rounding_boxes
+
+    boxes = read_rounding_boxes()
+    pairs = [(b, cell) for b in boxes.values() for cell in b.cells]
+    rng = np.random.default_rng(2004)
+    for n in rng.choice(len(pairs), size=8, replace=False):
+        b, cell = pairs[n]
+        w = b.witnesses[cell]
+        assert all(lo <= x <= hi for lo, x, hi in zip(b.lo, w, b.hi))
+        assert cad.locate_cell(d3=w[0], d4=w[1], r2=w[2]) == cell
+    # the printed point itself lies in a cell its box reaches
+    for b in boxes.values():
+        d3, d4, r2 = (float(t) for t in b.printed)
+        assert b.reaches(cad.locate_cell(d3=d3, d4=d4, r2=r2))
+
+
+@pytest.mark.slow
+def test_committed_rounding_boxes_are_regenerated():
+    from cuspidal import tables
+    from cuspidal.examples import ROUNDING_BOX_COLUMNS, rounding_box_rows
+
+    text = tables.csv_text(rounding_box_rows(), ROUNDING_BOX_COLUMNS)
+    assert paths.data_file("rounding_boxes.csv").read_text(encoding="utf-8") == text

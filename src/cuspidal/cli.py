@@ -4,7 +4,7 @@
   manipulator (``--r3``: the offset of the paper's future work, default 0);
 * ``cuspidal classify --csv FILE [--out FILE] [--quiet]``: classify a CSV file
   of designs, one output row per good input row (:mod:`cuspidal.csv_classify`);
-* ``cuspidal data {cells,table4,sweep,atlas,split,offset,all} [--workers N]``: recompute
+* ``cuspidal data {cells,table4,sweep,atlas,split,offset,boxes,all} [--workers N]``: recompute
   the files of ``data/`` (``make data`` runs ``cuspidal data all``).
 
 Every failure is one line on stderr, never a traceback: exit status 2 for bad
@@ -87,6 +87,7 @@ DATA_TARGETS = {
     "atlas": lambda workers, progress: atlas.write_atlas(workers=workers, progress=progress),
     "split": lambda workers, progress: [cellsweep.write_split_cells()],
     "offset": lambda workers, progress: [offset_atlas.write_types(workers=workers)],
+    "boxes": lambda workers, progress: [examples.write_rounding_boxes()],
 }
 
 

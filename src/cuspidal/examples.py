@@ -42,6 +42,10 @@ __all__ = [
     "RoundingBox",
     "box_cells",
     "rounding_box_cells",
+    "ROUNDING_BOX_COLUMNS",
+    "rounding_box_rows",
+    "write_rounding_boxes",
+    "read_rounding_boxes",
 ]
 
 #: Columns of ``data/table4.csv``.
@@ -242,6 +246,16 @@ def _cuts(polys: dict, var: str, fixed: dict, lo: Fraction, hi: Fraction) -> lis
     return sorted(set(out))
 
 
+def _corners(d3: str, d4: str, r2: str) -> tuple[dict, dict]:
+    """The exact corners ``lo, hi`` (``{name: Fraction}``) of the rounding box of the
+    printed decimals: each value plus or minus half a unit of its last digit."""
+    texts = {"d3": d3, "d4": d4, "r2": r2}
+    centre = {n: _decimal(t, n) for n, t in texts.items()}
+    lo = {n: centre[n] - _half_unit(t) for n, t in texts.items()}
+    hi = {n: centre[n] + _half_unit(t) for n, t in texts.items()}
+    return lo, hi
+
+
 def box_cells(d3: str, d4: str, r2: str, label: str = "") -> RoundingBox:
     """The cells of the CAD reached by the rounding box of the printed decimals
     ``d3, d4, r2`` (strings, as printed; lengths over ``d2``).
@@ -262,10 +276,7 @@ def box_cells(d3: str, d4: str, r2: str, label: str = "") -> RoundingBox:
     ValueError
         If a printed value is not a positive decimal with a positive box.
     """
-    texts = {"d3": d3, "d4": d4, "r2": r2}
-    centre = {n: _decimal(t, n) for n, t in texts.items()}
-    lo = {n: centre[n] - _half_unit(t) for n, t in texts.items()}
-    hi = {n: centre[n] + _half_unit(t) for n, t in texts.items()}
+    lo, hi = _corners(d3, d4, r2)
     c = cad.cad()
     zones = {z.name: c.level1_flint[z.name] for z in c.zones}
     points2 = set()
@@ -299,3 +310,49 @@ def rounding_box_cells(fig: str) -> RoundingBox:
         raise ValueError(f"fig must be one of {sorted(rows)}; got {fig!r}")
     r = rows[fig]
     return box_cells(r["d3"], r["d4"], r["r2"], label=fig)
+
+
+# --- the rounding boxes of Table 4, stored -------------------------------------------
+
+#: Columns of ``data/rounding_boxes.csv``: one row per cell a box reaches, with its
+#: exact witness (the public order ``d3, d4, r2``).
+ROUNDING_BOX_COLUMNS = ("fig", "d3", "d4", "r2", "i", "j", "k", "witness_d3", "witness_d4", "witness_r2")
+
+
+def rounding_box_rows(figs: Sequence[str] | None = None) -> list[dict]:
+    """The rows of ``data/rounding_boxes.csv``: :func:`rounding_box_cells` of each row
+    ``figs`` of Table 4 (default: all eight), one row per cell reached, sorted."""
+    figs = [p.label for p in printed_points()] if figs is None else list(figs)
+    rows = []
+    for f in figs:
+        box = rounding_box_cells(f)
+        for cell in box.cells:
+            w = box.witnesses[cell]
+            rows.append({"fig": f, **dict(zip(("d3", "d4", "r2"), box.printed)),
+                         **dict(zip("ijk", cell)),
+                         **{f"witness_{v}": x for v, x in zip(("d3", "d4", "r2"), w)}})
+    return rows
+
+
+def write_rounding_boxes():
+    """Write ``data/rounding_boxes.csv`` (:func:`rounding_box_rows`, every row of
+    Table 4; ``cuspidal data boxes``); returns its path."""
+    return tables.write_csv(paths.data_file("rounding_boxes.csv"), rounding_box_rows(),
+                            ROUNDING_BOX_COLUMNS)
+
+
+def read_rounding_boxes() -> dict[str, RoundingBox]:
+    """The boxes of ``data/rounding_boxes.csv``, ``fig -> RoundingBox``, equal to
+    :func:`rounding_box_cells` of each (the exact search takes seconds per box; the
+    tests recompute them)."""
+    boxes: dict[str, dict] = {}
+    for r in tables.read_csv(paths.data_file("rounding_boxes.csv")):
+        b = boxes.setdefault(r["fig"], {"printed": (r["d3"], r["d4"], r["r2"]), "witnesses": {}})
+        cell = (int(r["i"]), int(r["j"]), int(r["k"]))
+        b["witnesses"][cell] = tuple(Fraction(r[f"witness_{v}"]) for v in ("d3", "d4", "r2"))
+    out = {}
+    for f, b in boxes.items():
+        lo, hi = _corners(*b["printed"])
+        out[f] = RoundingBox(f, b["printed"], (lo["d3"], lo["d4"], lo["r2"]),
+                             (hi["d3"], hi["d4"], hi["r2"]), b["witnesses"])
+    return out
