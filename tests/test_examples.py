@@ -167,16 +167,14 @@ def test_rounding_boxes_csv_one_box_recomputed():
     """A seeded row of Table 4: its rows of the file are rounding_box_cells, recomputed,
     and read_rounding_boxes gives the same RoundingBox."""
     from cuspidal import tables
-    from cuspidal.examples import (ROUNDING_BOX_COLUMNS, read_rounding_boxes, rounding_box_cells,
-                                   rounding_box_rows)
 
-    stored = read_rounding_boxes()
+    stored = examples.read_rounding_boxes()
     assert sorted(stored) == [p.label for p in printed_points()]
     fig = str(np.random.default_rng(2003).choice(sorted(stored)))
-    text = tables.csv_text(rounding_box_rows([fig]), ROUNDING_BOX_COLUMNS).splitlines()
+    text = tables.csv_text(examples.rounding_box_rows([fig]), examples.ROUNDING_BOX_COLUMNS).splitlines()
     assert text[0] == _stored_box_lines()[0]
     assert text[1:] == [ln for ln in _stored_box_lines()[1:] if ln.startswith(f"{fig},")]
-    assert stored[fig] == rounding_box_cells(fig)
+    assert stored[fig] == examples.rounding_box_cells(fig)
 
 
 def test_rounding_boxes_csv_witnesses_located():
