@@ -7,6 +7,26 @@ import pytest
 from cuspidal.cli import main
 
 
+def run_main(argv, capsys) -> tuple[int, str, str]:
+    """``main(argv)`` in this process: (exit status, stdout, stderr).
+
+    argparse leaves by ``SystemExit``; any other exception propagates and
+    fails the test (where the console script would print a traceback).
+    """
+    try:
+        code = main(argv)
+    except SystemExit as exc:
+        code = exc.code
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def python_m_cuspidal(*args: str) -> subprocess.CompletedProcess:
+    """``python -m cuspidal ARGS`` in a new process (the real entry point)."""
+    return subprocess.run([sys.executable, "-m", "cuspidal", *args], capture_output=True, text=True,
+                          timeout=60)
+
+
 def test_cli_text(capsys):
     assert main(["classify", "--d3", "2", "--d4", "1.5", "--r2", "1"]) == 0
     out = capsys.readouterr().out
@@ -42,14 +62,24 @@ def test_cli_json(capsys):
         (["classify", "--d3", "0.8", "--d4", "1e20", "--r2", "0.6"], "d4 must be in the supported range"),
     ],
 )
-def test_cli_bad_arguments_one_line_exit_2(args, needle):
-    proc = subprocess.run(
-        [sys.executable, "-m", "cuspidal", *args], capture_output=True, text=True, timeout=60
-    )
+def test_cli_bad_arguments_one_line_exit_2(args, needle, capsys):
+    code, out, err = run_main(args, capsys)
+    assert code == 2
+    assert out == ""
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and needle in lines[0]
+    assert lines[0].startswith("cuspidal: error: ")
+    assert "Traceback" not in err
+
+
+def test_python_m_cuspidal_bad_argument_one_line_exit_2():
+    """The console entry point itself: exit status 2, one line, no traceback
+    (the other bad arguments are checked in-process above)."""
+    proc = python_m_cuspidal("classify", "--d3", "-1", "--d4", "1", "--r2", "1")
     assert proc.returncode == 2
     assert proc.stdout == ""
     lines = proc.stderr.strip().splitlines()
-    assert len(lines) == 1 and needle in lines[0]
+    assert len(lines) == 1 and "d3 must be" in lines[0]
     assert lines[0].startswith("cuspidal: error: ")
     assert "Traceback" not in proc.stderr
 
@@ -69,17 +99,16 @@ def test_cli_could_not_compute_one_line_exit_3(capsys, monkeypatch):
     assert "RuntimeError: the sweep failed on two lines" in err
 
 
-def test_cli_version_and_help():
+def test_cli_version_and_help(capsys):
     from cuspidal import __version__
 
-    run = [sys.executable, "-m", "cuspidal"]
-    proc = subprocess.run([*run, "--version"], capture_output=True, text=True, timeout=60)
+    proc = python_m_cuspidal("--version")
     assert proc.returncode == 0 and proc.stdout.strip() == f"cuspidal {__version__}"
-    proc = subprocess.run([*run, "classify", "--help"], capture_output=True, text=True, timeout=60)
-    assert proc.returncode == 0
-    assert "cuspidal classify --d3 2 --d4 1.5 --r2 1" in proc.stdout
-    for code in ("0  success", "2  bad arguments", "3  the classification"):
-        assert code in proc.stdout
+    code, out, _ = run_main(["classify", "--help"], capsys)
+    assert code == 0
+    assert "cuspidal classify --d3 2 --d4 1.5 --r2 1" in out
+    for status in ("0  success", "2  bad arguments", "3  the classification"):
+        assert status in out
 
 
 def test_cli_json_has_schema_and_version(capsys):
@@ -157,33 +186,30 @@ def test_cli_r3_zero_is_byte_identical(capsys, zero):
         ("-1e9", "r3 must be 0 or of absolute value in the supported range"),
     ],
 )
-def test_cli_r3_bad_values_one_line_exit_2(value, needle):
-    proc = subprocess.run(
-        [sys.executable, "-m", "cuspidal", "classify", "--d3", "2", "--d4", "1.5", "--r2", "1",
-         "--r3", value], capture_output=True, text=True, timeout=60)
-    assert proc.returncode == 2 and proc.stdout == ""
-    lines = proc.stderr.strip().splitlines()
+def test_cli_r3_bad_values_one_line_exit_2(value, needle, capsys):
+    code, out, err = run_main(["classify", "--d3", "2", "--d4", "1.5", "--r2", "1", "--r3", value], capsys)
+    assert code == 2 and out == ""
+    lines = err.strip().splitlines()
     assert len(lines) == 1 and needle in lines[0] and lines[0].startswith("cuspidal: error: ")
-    assert "Traceback" not in proc.stderr
+    assert "Traceback" not in err
 
 
-def test_cli_r3_given_twice_and_help():
-    run = [sys.executable, "-m", "cuspidal", "classify"]
-    proc = subprocess.run([*run, "--d3", "2", "--d4", "1.5", "--r2", "1", "--r3", "0.1", "--r3", "0.2"],
-                          capture_output=True, text=True, timeout=60)
-    assert proc.returncode == 2 and "--r3: given twice" in proc.stderr
-    proc = subprocess.run([*run, "--help"], capture_output=True, text=True, timeout=60)
-    assert proc.returncode == 0 and "--r3 X" in proc.stdout and "--r3 0.3" in proc.stdout
+def test_cli_r3_given_twice_and_help(capsys):
+    run = ["classify"]
+    code, _, err = run_main([*run, "--d3", "2", "--d4", "1.5", "--r2", "1", "--r3", "0.1", "--r3", "0.2"],
+                            capsys)
+    assert code == 2 and "--r3: given twice" in err
+    code, out, _ = run_main([*run, "--help"], capsys)
+    assert code == 0 and "--r3 X" in out and "--r3 0.3" in out
 
 
-def test_cli_r3_unresolved_is_one_line_exit_3():
+def test_cli_r3_unresolved_is_one_line_exit_3(capsys):
     """The singular-line family d4^2 = d3^2 + r2^2 with r3 != 0: not resolved, one line, exit 3."""
-    proc = subprocess.run(
-        [sys.executable, "-m", "cuspidal", "classify", "--d3", "0.3", "--d4", "0.5", "--r2", "0.4",
-         "--r3", "0.3"], capture_output=True, text=True, timeout=60)
-    if proc.returncode == 0:  # resolved: then it must say it is degenerate
-        assert "d4^2 = d3^2 + r2^2" in proc.stdout
+    code, out, err = run_main(["classify", "--d3", "0.3", "--d4", "0.5", "--r2", "0.4", "--r3", "0.3"],
+                              capsys)
+    if code == 0:  # resolved: then it must say it is degenerate
+        assert "d4^2 = d3^2 + r2^2" in out
     else:
-        assert proc.returncode == 3 and proc.stdout == ""
-        assert proc.stderr.count("\n") == 1 and "r3 != 0" in proc.stderr
-        assert "Traceback" not in proc.stderr
+        assert code == 3 and out == ""
+        assert err.count("\n") == 1 and "r3 != 0" in err
+        assert "Traceback" not in err
