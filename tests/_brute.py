@@ -27,29 +27,72 @@ def preimage_count(m, points, n: int = 1500) -> np.ndarray:
 
     Counts the triangles of a fine mesh of the torus whose image contains the
     point (each solution of a generic point lies in exactly one triangle).
+    Each point is tested against the triangles whose bounding box (widened by
+    a relative 1e-9) contains it, found in a grid of buckets built once; a
+    triangle outside that box cannot contain the point.
     """
     P = torus_image(m, n)
     a = P[:-1, :-1].reshape(-1, 2)
     b = P[1:, :-1].reshape(-1, 2)
     c = P[1:, 1:].reshape(-1, 2)
     d = P[:-1, 1:].reshape(-1, 2)
-    out = []
-    for q in np.atleast_2d(points):
-        cnt = 0
-        for p0, p1, p2 in ((a, b, c), (a, c, d)):
-            v0, v1, v2 = p1 - p0, p2 - p0, q - p0
-            den = v0[:, 0] * v1[:, 1] - v1[:, 0] * v0[:, 1]
+    pts = np.atleast_2d(np.asarray(points, dtype=float))
+    out = np.zeros(len(pts), dtype=int)
+    for p0, p1, p2 in ((a, b, c), (a, c, d)):
+        v0, v1 = p1 - p0, p2 - p0
+        den = v0[:, 0] * v1[:, 1] - v1[:, 0] * v0[:, 1]
+        for k, cand in enumerate(_bucket_candidates(p0, p1, p2, pts)):
+            q = pts[k]
+            v2 = q - p0[cand]
+            dd, w0, w1 = den[cand], v0[cand], v1[cand]
             with np.errstate(all="ignore"):
-                u = (v2[:, 0] * v1[:, 1] - v1[:, 0] * v2[:, 1]) / den
-                w = (v0[:, 0] * v2[:, 1] - v2[:, 0] * v0[:, 1]) / den
-                inside = (u >= 0) & (w >= 0) & (u + w < 1) & (den != 0)
-            cnt += int(np.sum(inside))
-        out.append(cnt)
-    return np.array(out)
+                u = (v2[:, 0] * w1[:, 1] - w1[:, 0] * v2[:, 1]) / dd
+                w = (w0[:, 0] * v2[:, 1] - v2[:, 0] * w0[:, 1]) / dd
+                inside = (u >= 0) & (w >= 0) & (u + w < 1) & (dd != 0)
+            out[k] += int(np.sum(inside))
+    return out
+
+
+def _bucket_candidates(p0, p1, p2, pts, cells: int = 256, span: int = 3):
+    """For every point of ``pts``, the indices of the triangles ``(p0, p1, p2)``
+    whose widened bounding box contains it (a superset is fine: the caller
+    tests each candidate)."""
+    lo = np.minimum(np.minimum(p0, p1), p2)
+    hi = np.maximum(np.maximum(p0, p1), p2)
+    pad = 1e-9 * (1.0 + np.maximum(np.abs(lo), np.abs(hi)))
+    lo, hi = lo - pad, hi + pad
+    x0, y0 = lo.min(axis=0)
+    hx, hy = (hi.max(axis=0) - (x0, y0)) / cells
+    i0 = np.floor((lo - (x0, y0)) / (hx, hy)).astype(np.int64)
+    i1 = np.minimum(np.floor((hi - (x0, y0)) / (hx, hy)).astype(np.int64), cells - 1)
+    big = np.flatnonzero(np.any(i1 - i0 >= span, axis=1))  # tested against every point
+    keys, tris = [], []
+    for dx in range(span):
+        for dy in range(span):
+            ok = (i0[:, 0] + dx <= i1[:, 0]) & (i0[:, 1] + dy <= i1[:, 1]) & np.all(i1 - i0 < span, axis=1)
+            t = np.flatnonzero(ok)
+            keys.append((i0[t, 0] + dx) * cells + i0[t, 1] + dy)
+            tris.append(t)
+    keys, tris = np.concatenate(keys), np.concatenate(tris)
+    order = np.argsort(keys, kind="stable")
+    keys, tris = keys[order], tris[order]
+    for q in pts:
+        iq = np.floor((q - (x0, y0)) / (hx, hy))
+        if np.all((iq >= 0) & (iq < cells)):
+            key = int(iq[0]) * cells + int(iq[1])
+            small = tris[np.searchsorted(keys, key, "left"):np.searchsorted(keys, key, "right")]
+        else:
+            small = tris[:0]
+        cand = np.concatenate([small, big])
+        yield cand[np.all((lo[cand] <= q) & (q <= hi[cand]), axis=1)]
 
 
 def curve_self_intersections(curves) -> int:
-    """Number of crossings between non-adjacent segments of closed polylines."""
+    """Number of crossings between non-adjacent segments of closed polylines.
+
+    Every pair of segments whose bounding boxes meet (two segments that cross
+    lie in both boxes) is tested once, as the pair ``(s, t)`` with ``s < t``.
+    """
     segs = []
     for k, c in enumerate(curves):
         for i in range(len(c) - 1):
@@ -58,22 +101,31 @@ def curve_self_intersections(curves) -> int:
     P1 = np.array([s[3] for s in segs])
     K = np.array([s[0] for s in segs])
     idx = np.array([s[1] for s in segs])
-    n = len(segs)
-    count = 0
-    for s in range(n):
-        p, r = P0[s], P1[s] - P0[s]
-        q, sv = P0[s + 1 :], P1[s + 1 :] - P0[s + 1 :]
-        den = r[0] * sv[:, 1] - r[1] * sv[:, 0]
-        qp = q - p
-        with np.errstate(all="ignore"):
-            t = (qp[:, 0] * sv[:, 1] - qp[:, 1] * sv[:, 0]) / den
-            u = (qp[:, 0] * r[1] - qp[:, 1] * r[0]) / den
-        hit = (t > 0) & (t < 1) & (u > 0) & (u < 1) & (den != 0)
-        same = K[s + 1 :] == K[s]
-        npts = len(curves[K[s]]) - 1
-        adj = same & ((np.abs(idx[s + 1 :] - idx[s]) <= 1) | (np.abs(idx[s + 1 :] - idx[s]) >= npts - 1))
-        count += int(np.sum(hit & ~adj))
-    return count
+    npts = np.array([len(c) - 1 for c in curves])[K]
+    lo, hi = np.minimum(P0, P1), np.maximum(P0, P1)
+    # candidate pairs: in the order of the boxes' left ends, every box j after
+    # box i whose left end is not beyond the right end of box i
+    order = np.argsort(lo[:, 0], kind="stable")
+    left = lo[order, 0]
+    end = np.searchsorted(left, hi[order, 0], side="right")
+    start = np.arange(len(order)) + 1
+    size = np.maximum(end - start, 0)
+    i = np.repeat(np.arange(len(order)), size)
+    j = np.arange(size.sum()) - np.repeat(np.cumsum(size) - size, size) + np.repeat(start, size)
+    a, b = order[i], order[j]
+    meet = (lo[a, 1] <= hi[b, 1]) & (lo[b, 1] <= hi[a, 1]) & (lo[b, 0] <= hi[a, 0])
+    s, t = np.minimum(a, b)[meet], np.maximum(a, b)[meet]
+    p, r = P0[s], P1[s] - P0[s]
+    q, sv = P0[t], P1[t] - P0[t]
+    den = r[:, 0] * sv[:, 1] - r[:, 1] * sv[:, 0]
+    qp = q - p
+    with np.errstate(all="ignore"):
+        tt = (qp[:, 0] * sv[:, 1] - qp[:, 1] * sv[:, 0]) / den
+        u = (qp[:, 0] * r[:, 1] - qp[:, 1] * r[:, 0]) / den
+    hit = (tt > 0) & (tt < 1) & (u > 0) & (u < 1) & (den != 0)
+    gap = np.abs(idx[t] - idx[s])
+    adj = (K[t] == K[s]) & ((gap <= 1) | (gap >= npts[s] - 1))
+    return int(np.sum(hit & ~adj))
 
 
 def turns_of_critical_curves(m, n=40001):

@@ -197,12 +197,13 @@ from dataclasses import replace  # noqa: E402
 from cuspidal.offset_degeneracy import FOLD_MERGE, LINE_FAMILY  # noqa: E402
 
 from ._brute import offset_cusp_reversals  # noqa: E402
+from ._grid import diagonal_grid  # noqa: E402
 
 R3_EXAMPLES = [(2.0, 1.5, 1.0), (0.75, 0.85, 0.52), (1.36, 0.75, 0.35), (1.11, 1.4, 0.13), (0.5, 2.0, 0.3)]
 
 
-@pytest.mark.parametrize("r3", [0.05, 0.3, 1.0])
-@pytest.mark.parametrize("p", R3_EXAMPLES)
+# each grid: one offset per example (each offset at least once) quick, the rest slow
+@pytest.mark.parametrize("p,r3", diagonal_grid(R3_EXAMPLES, [0.05, 0.3, 1.0]))
 def test_offset_classify_is_symmetric_in_r3(p, r3):
     """classify(r3) == classify(-r3) but for r3 itself (W depends on r3^2: the
     same section, the same singular set up to the chart change)."""
@@ -211,8 +212,7 @@ def test_offset_classify_is_symmetric_in_r3(p, r3):
     assert replace(a, r3=0.0) == replace(b, r3=0.0)
 
 
-@pytest.mark.parametrize("r3", [0.05, 0.3, 1.0])
-@pytest.mark.parametrize("p", R3_EXAMPLES[:4])
+@pytest.mark.parametrize("p,r3", diagonal_grid(R3_EXAMPLES[:4], [0.05, 0.3, 1.0]))
 def test_offset_classify_against_independent_routes(p, r3):
     """Cusps by a direct search of the critical curves turning back (no sextic),
     the largest count by the FK mesh at the region samples."""
@@ -303,8 +303,7 @@ def test_offset_singular_line_family_is_degenerate_or_unresolved():
         assert c.degenerate == LINE_FAMILY
 
 
-@pytest.mark.parametrize("r3", [0.05, 0.3, 1.0])
-@pytest.mark.parametrize("key", sorted(PRINTED) + ["c"])
+@pytest.mark.parametrize("key,r3", diagonal_grid(sorted(PRINTED) + ["c"], [0.05, 0.3, 1.0]))
 def test_offset_table4_cusps_by_direct_search(key, r3):
     """The Table 4 manipulators with an offset: cusps by the direct search (no sextic)."""
     p = (0.21, 0.21, 0.2) if key == "c" else tuple(float(PRINTED[key][k]) for k in ("d3", "d4", "r2"))

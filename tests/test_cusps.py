@@ -8,6 +8,7 @@ from cuspidal import Manipulator, count_cusps, cusp_points
 from cuspidal.cusps import cusp_sextic
 
 from ._brute import turns_of_critical_curves
+from ._grid import split_draws
 
 # Cusp counts established independently (see test_cusp_count_by_direct_search)
 PAPER_EXAMPLES = {
@@ -180,10 +181,12 @@ def _turns_by_contour(m, n=801, pad=0.3):
     return len(kept)
 
 
+@pytest.mark.parametrize("part", split_draws(3, 12))
 @pytest.mark.parametrize("r3", [0.05, 0.3, 1.0, -0.3, 3.0])
-def test_count_cusps_r3_against_direct_search(r3):
+def test_count_cusps_r3_against_direct_search(r3, part):
+    """Three of the twelve seeded draws per offset in the quick suite, the rest slow."""
     rng = np.random.default_rng(61)
-    for p in rng.uniform(0.1, 2.5, (12, 3)):
+    for p in rng.uniform(0.1, 2.5, (12, 3))[list(part)]:
         m = Manipulator(*p, r3=r3)
         assert _turns_by_contour(m) == count_cusps(*p, r3=r3), (p, r3)
         assert len(cusp_points(m)) == count_cusps(*p, r3=r3)

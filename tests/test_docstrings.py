@@ -18,9 +18,20 @@ MODULES = sorted(m.name for m in pkgutil.walk_packages(cuspidal.__path__, "cuspi
                  if not m.name.endswith("__main__"))
 
 
+#: modules whose docstrings must carry worked examples (formerly tests/test_doctests.py,
+#: which ran the same doctests a second time)
+WITH_EXAMPLES = {
+    "cuspidal.numerics", "cuspidal.validation", "cuspidal.kinematics", "cuspidal.singularities",
+    "cuspidal.offset", "cuspidal.offset_ik", "cuspidal.offset_features", "cuspidal.cusps",
+    "cuspidal.ik", "cuspidal.nodes", "cuspidal.aspects", "cuspidal.regions", "cuspidal.classify",
+    "cuspidal.criteria.closed_forms",
+}
+
+
 def test_modules_found():
     # the walk sees the whole package, sub-packages included
     assert "cuspidal.kinematics" in MODULES and "cuspidal.cad.locate" in MODULES
+    assert WITH_EXAMPLES <= set(MODULES)
 
 
 @pytest.mark.parametrize("name", MODULES)
@@ -31,4 +42,6 @@ def test_docstring_examples(name):
     for test in finder.find(module, name, globs=dict(vars(module))):
         runner.run(test)
     result = runner.summarize(verbose=False)
+    if name in WITH_EXAMPLES:
+        assert result.attempted > 0, f"{name} has no examples"
     assert result.failed == 0, f"{result.failed} of {result.attempted} docstring examples of {name} failed"

@@ -9,6 +9,8 @@ from numpy.testing import assert_allclose
 from cuspidal import Manipulator, ik, n_ik
 from cuspidal.ik import count_real_roots, lift_theta2, section_ik
 
+from ._grid import split_draws
+
 lengths = st.floats(0.05, 3.0)
 angles = st.floats(-math.pi, math.pi)
 
@@ -256,8 +258,9 @@ def test_ik_with_r3_validates_arguments():
         exact_n_ik(m, 1.0, float("inf"))
 
 
+@pytest.mark.parametrize("part", split_draws(8, 25))
 @pytest.mark.parametrize("delta", [1e-5, 1e-7, 1e-8, 1e-9, 1e-10, 1e-12])
-def test_near_the_singular_curves_ik_and_n_ik_agree_with_an_mpmath_count(delta):
+def test_near_the_singular_curves_ik_and_n_ik_agree_with_an_mpmath_count(delta, part):
     """Section points reached by a configuration ``delta`` (in theta3) off an F2
     curve have two solutions about ``2 delta`` apart (or none, by rounding, when
     the point falls outside the fold): ``ik`` and ``n_ik`` agree with each other
@@ -268,11 +271,13 @@ def test_near_the_singular_curves_ik_and_n_ik_agree_with_an_mpmath_count(delta):
     from ._brute import mp_count_ik
 
     rng = np.random.default_rng(int(-np.log10(delta)))
-    for _ in range(25):
+    for k in range(25):  # the draws with index in part are checked (8 quick, 17 slow)
         m = Manipulator(*rng.uniform(0.2, 3.0, 3))
         t2 = rng.uniform(-np.pi, np.pi)
         t3 = f2_theta3(m, t2, int(rng.integers(2))) + rng.choice((-1.0, 1.0)) * delta
         x, y, z = m.fk(np.array([rng.uniform(-np.pi, np.pi), t2, t3]))
+        if k not in part:
+            continue
         rho = float(np.hypot(x, y))
         sols = ik(m, [rho, 0.0, z])
         want = mp_count_ik(m, rho, z)
@@ -295,8 +300,9 @@ def _offset_singular_configuration(m, rng):
             return math.atan2(m.r3, A) + rng.choice((-1.0, 1.0)) * math.acos(g), t3
 
 
+@pytest.mark.parametrize("part", split_draws(8, 25))
 @pytest.mark.parametrize("delta", [1e-6, 1e-7, 1e-8, 1e-9, 1e-10])
-def test_near_the_singular_curves_with_r3_ik_and_n_ik_agree_with_an_mpmath_count(delta):
+def test_near_the_singular_curves_with_r3_ik_and_n_ik_agree_with_an_mpmath_count(delta, part):
     """With ``r3 != 0``: section points reached by a configuration ``delta`` (in
     theta3) off the singular set have two nearly coincident solutions (or none
     of the pair, on the other side of the fold); ``ik``, ``n_ik`` and
@@ -306,12 +312,14 @@ def test_near_the_singular_curves_with_r3_ik_and_n_ik_agree_with_an_mpmath_count
     from ._brute import mp_count_ik
 
     rng = np.random.default_rng(100 + int(-np.log10(delta)))
-    for _ in range(25):
+    for k in range(25):  # the draws with index in part are checked (8 quick, 17 slow)
         m = Manipulator(*rng.uniform(0.2, 3.0, 3), r3=rng.choice((-1.0, 1.0)) * rng.uniform(0.02, 1.5))
         t2, t3 = _offset_singular_configuration(m, rng)
         assert abs(m.det_jacobian(t2, t3)) < 1e-9
         t3 += rng.choice((-1.0, 1.0)) * delta
         x, y, z = m.fk(np.array([rng.uniform(-np.pi, np.pi), t2, t3]))
+        if k not in part:
+            continue
         rho = float(np.hypot(x, y))
         sols = ik(m, [rho, 0.0, z])
         want = mp_count_ik(m, rho, z)

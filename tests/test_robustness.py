@@ -62,12 +62,14 @@ def test_ends_of_the_supported_range_answer(p):
     assert time.perf_counter() - t0 < TIME_BOUND
 
 
-def test_seeded_magnitude_scan_cusp_counts():
-    """count_cusps at magnitudes 1e-5 .. 1e5 in each parameter agrees with mpmath."""
+@pytest.mark.parametrize("n", [30, pytest.param(120, marks=pytest.mark.slow)])
+def test_seeded_magnitude_scan_cusp_counts(n):
+    """count_cusps at magnitudes 1e-5 .. 1e5 in each parameter agrees with mpmath
+    (30 points in the quick suite, 120 in the slow one)."""
     rng = np.random.default_rng(11)
-    p = rng.uniform(0.05, 3.0, size=(120, 3))
-    which = np.arange(120) % 3
-    p[np.arange(120), which] = 10.0 ** rng.uniform(-5, 5, 120)
+    p = rng.uniform(0.05, 3.0, size=(n, 3))
+    which = np.arange(n) % 3
+    p[np.arange(n), which] = 10.0 ** rng.uniform(-5, 5, n)
     got = count_cusps(p[:, 0], p[:, 1], p[:, 2])
     want = [mp_count_cusps(*row) for row in p]
     assert got.tolist() == want
@@ -314,12 +316,15 @@ def scan(n_per_surface: int, seed: int = 2026, magnitudes: int = 0):
     return fig, failures
 
 
-def test_scan_small():
-    """A small version of the scan (every surface, every distance): every point
-    in the supported range is answered (the sweep goes to raised precision
-    where doubles cannot resolve it), none unresolved."""
-    fig, failures = scan(3, seed=7, magnitudes=20)
-    assert fig["tried"] >= 150
+@pytest.mark.parametrize("n_per_surface,magnitudes,min_tried",
+                         [(1, 8, 50), pytest.param(3, 20, 150, marks=pytest.mark.slow)])
+def test_scan_small(n_per_surface, magnitudes, min_tried):
+    """A small version of the scan (every surface, every distance; one point per
+    surface in the quick suite, three in the slow one): every point in the
+    supported range is answered (the sweep goes to raised precision where
+    doubles cannot resolve it), none unresolved."""
+    fig, failures = scan(n_per_surface, seed=7, magnitudes=magnitudes)
+    assert fig["tried"] >= min_tried
     assert fig["wrong_cusps"] == 0, failures
     assert fig["worst_time"] < TIME_BOUND, fig
     assert fig["unresolved"] == 0, failures
