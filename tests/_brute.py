@@ -27,9 +27,10 @@ def preimage_count(m, points, n: int = 1500) -> np.ndarray:
 
     Counts the triangles of a fine mesh of the torus whose image contains the
     point (each solution of a generic point lies in exactly one triangle).
-    Each point is tested against the triangles whose bounding box (widened by
-    a relative 1e-9) contains it, found in a grid of buckets built once; a
-    triangle outside that box cannot contain the point.
+    From ``BUCKETS_FROM`` points on, each point is tested only against the
+    triangles whose bounding box (widened by a relative 1e-9) contains it,
+    found in a grid of buckets built once (a triangle outside that box cannot
+    contain the point; the same counts, cheaper for many points).
     """
     P = torus_image(m, n)
     a = P[:-1, :-1].reshape(-1, 2)
@@ -37,6 +38,8 @@ def preimage_count(m, points, n: int = 1500) -> np.ndarray:
     c = P[1:, 1:].reshape(-1, 2)
     d = P[:-1, 1:].reshape(-1, 2)
     pts = np.atleast_2d(np.asarray(points, dtype=float))
+    if len(pts) < BUCKETS_FROM:
+        return _preimage_count_all(a, b, c, d, pts)
     out = np.zeros(len(pts), dtype=int)
     for p0, p1, p2 in ((a, b, c), (a, c, d)):
         v0, v1 = p1 - p0, p2 - p0
@@ -51,6 +54,28 @@ def preimage_count(m, points, n: int = 1500) -> np.ndarray:
                 inside = (u >= 0) & (w >= 0) & (u + w < 1) & (dd != 0)
             out[k] += int(np.sum(inside))
     return out
+
+
+#: from this many points on, preimage_count builds the bucket index (building
+#: it costs about as much as testing 20-30 points against every triangle)
+BUCKETS_FROM = 40
+
+
+def _preimage_count_all(a, b, c, d, pts) -> np.ndarray:
+    """Every point against every triangle of the mesh."""
+    out = []
+    for q in pts:
+        cnt = 0
+        for p0, p1, p2 in ((a, b, c), (a, c, d)):
+            v0, v1, v2 = p1 - p0, p2 - p0, q - p0
+            den = v0[:, 0] * v1[:, 1] - v1[:, 0] * v0[:, 1]
+            with np.errstate(all="ignore"):
+                u = (v2[:, 0] * v1[:, 1] - v1[:, 0] * v2[:, 1]) / den
+                w = (v0[:, 0] * v2[:, 1] - v2[:, 0] * v0[:, 1]) / den
+                inside = (u >= 0) & (w >= 0) & (u + w < 1) & (den != 0)
+            cnt += int(np.sum(inside))
+        out.append(cnt)
+    return np.array(out, dtype=int)
 
 
 def _bucket_candidates(p0, p1, p2, pts, cells: int = 256, span: int = 3):
