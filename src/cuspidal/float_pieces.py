@@ -27,7 +27,8 @@ from .tolerances import (
     SWAP_BISECTIONS,
 )
 
-__all__ = ["Piece", "abs_z", "breakpoints", "monotone_pieces", "level_crossings", "swap_levels"]
+__all__ = ["Piece", "abs_z", "breakpoints", "monotone_pieces", "bisect_crossings", "level_crossings",
+           "swap_levels"]
 
 
 @dataclass(frozen=True)
@@ -115,22 +116,51 @@ def monotone_pieces(m: Manipulator) -> list[Piece]:
     return pieces
 
 
+def _height(m: Manipulator, branch: np.ndarray):
+    """``theta -> |z|`` along the pieces of ``branch`` (an array), as :func:`abs_z` computes it.
+
+    The predicate of the bisections: only ``|z|``, with the same operations
+    as :func:`cuspidal.singularities.arc_point` (r3 = 0) or
+    :func:`cuspidal.offset_pieces.section_height` (r3 != 0), so the values
+    are those of :func:`abs_z` to the bit.
+    """
+    if m.r3 != 0.0:
+        return lambda th: offset_pieces.section_height(m, th)
+    d3, d4, r2 = m.d3, m.d4, m.r2
+    branch_pi = branch * np.pi  # the shift of f2_theta3
+    def height(th2):
+        c2 = np.cos(th2)
+        th3 = np.arctan2(r2 * c2, 1.0 + d3 * c2) + branch_pi
+        return np.abs(-(d3 + d4 * np.cos(th3)) * np.sin(th2))
+    return height
+
+
+def bisect_crossings(m: Manipulator, pieces: list[Piece], level) -> tuple[np.ndarray, np.ndarray]:
+    """The parameter (``theta2``, or ``theta3`` with ``r3 != 0``) where each piece
+    meets ``|z| = level``: a vectorized bisection of ``CROSS_BISECTIONS`` steps.
+
+    Returns ``(theta, branch)`` (arrays, one entry per piece).
+    """
+    br = np.array([p.branch for p in pieces])
+    lo = np.array([float(p.a) for p in pieces])
+    hi = np.array([float(p.b) for p in pieces])
+    inc = np.array([p.zb >= p.za for p in pieces])
+    lev = np.array([float(v) for v in level]) if isinstance(level, list) else \
+        np.asarray(level, dtype=float)
+    height = _height(m, br)
+    for _ in range(CROSS_BISECTIONS):
+        mid = 0.5 * (lo + hi)
+        go_right = (height(mid) < lev) == inc
+        lo = np.where(go_right, mid, lo)
+        hi = np.where(go_right, hi, mid)
+    return 0.5 * (lo + hi), br
+
+
 def level_crossings(m: Manipulator, pieces: list[Piece], level: np.ndarray) -> np.ndarray:
     """rho where each piece meets |z| = level (vectorized bisection)."""
     if not pieces:
         return np.empty(0)
-    br = np.array([p.branch for p in pieces])
-    lo = np.array([p.a for p in pieces])
-    hi = np.array([p.b for p in pieces])
-    inc = np.array([p.zb >= p.za for p in pieces])
-    lev = np.asarray(level, dtype=float)
-    for _ in range(CROSS_BISECTIONS):
-        mid = 0.5 * (lo + hi)
-        below = abs_z(m, mid, br)[1] < lev
-        go_right = below == inc
-        lo = np.where(go_right, mid, lo)
-        hi = np.where(go_right, hi, mid)
-    return abs_z(m, 0.5 * (lo + hi), br)[0]
+    return abs_z(m, *bisect_crossings(m, pieces, level))[0]
 
 
 def swap_levels(m: Manipulator, ps: list[Piece], z_a: float, z_b: float) -> list[float]:

@@ -53,6 +53,7 @@ from .tolerances import (
 
 __all__ = [
     "section_point",
+    "section_height",
     "abs_z",
     "fold_function",
     "trig_roots",
@@ -101,12 +102,25 @@ def section_point(m: Manipulator, th3: ArrayLike):
     Meaningful on the arcs (``F >= 0``); ``z`` is clamped to 0 outside.
     """
     _, s3, A, B, D = _parts(m, th3)
-    A2, D2 = A * A, D * D
-    F = (A2 + m.r3 * m.r3) * D2 - A2 * s3 * s3
     with np.errstate(divide="ignore", invalid="ignore"):
         rho = np.hypot(1.0 - A * s3 / D, B)
-        z = np.sqrt(np.maximum(F, 0.0)) / np.abs(D)
+        z = _height(m, s3, A, D)
     return rho, z
+
+
+def _height(m: Manipulator, s3, A, D):
+    """``z = sqrt(F) / |D|`` of :func:`section_point` (``F`` clamped at 0)."""
+    A2, D2 = A * A, D * D
+    F = (A2 + m.r3 * m.r3) * D2 - A2 * s3 * s3
+    return np.sqrt(np.maximum(F, 0.0)) / np.abs(D)
+
+
+def section_height(m: Manipulator, th3: ArrayLike) -> np.ndarray:
+    """The ``z`` of :func:`section_point` alone (the same operations, to the bit)."""
+    t = np.asarray(th3, dtype=float)
+    c3, s3 = np.cos(t), np.sin(t)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return _height(m, s3, m.d3 + m.d4 * c3, m.d3 * s3 - m.r2 * c3)
 
 
 def abs_z(m: Manipulator, th3: ArrayLike, branch=0):
@@ -276,12 +290,13 @@ def _rho_at(m: Manipulator, a, b, inc, level) -> np.ndarray:
     # theta3 (near a fold with small D: |d(rho, z)/d theta3| of 1e3 and more)
     # one ulp of theta3 moves rho by 1e-13, so rho is interpolated linearly in
     # z between the two ends of the bracket rather than read at its middle.
-    rl, zl = section_point(m, lo)
-    rh, zh = section_point(m, hi)
-    dz = zh - zl
+    n = len(lo)
+    r, z = section_point(m, np.concatenate([lo, hi, 0.5 * (lo + hi)]))  # one pass for the three
+    rl, rh, rmid = r[:n], r[n:2 * n], r[2 * n:]
+    dz = z[n:2 * n] - z[:n]
     with np.errstate(divide="ignore", invalid="ignore"):
-        w = np.clip((np.asarray(level, dtype=float) - zl) / dz, 0.0, 1.0)
-    return np.where(dz != 0.0, rl + w * (rh - rl), section_point(m, 0.5 * (lo + hi))[0])
+        w = np.clip((np.asarray(level, dtype=float) - z[:n]) / dz, 0.0, 1.0)
+    return np.where(dz != 0.0, rl + w * (rh - rl), rmid)
 
 
 def crossing_levels(m: Manipulator, pieces=None) -> list[float]:
@@ -348,17 +363,22 @@ def _crossings(m: Manipulator, pieces) -> np.ndarray:
             d = rho[i, both] - rho[j, both]
             s = np.where(np.abs(d) <= LEVEL_TOL * scale, 0.0, np.sign(d))
             idx = np.flatnonzero(s != 0)
-            for u, v in zip(idx[:-1], idx[1:]):
-                if s[u] != s[v]:
-                    brackets.append((i, j, V[both[u]], V[both[v]], d[u], d[v]))
+            sv = s[idx]
+            for c in np.flatnonzero(sv[:-1] != sv[1:]):  # consecutive nonzero signs that differ
+                u, v = idx[c], idx[c + 1]
+                brackets.append((i, j, V[both[u]], V[both[v]], d[u], d[v]))
     if not brackets:
         return none
     bi = np.array([b[0] for b in brackets])
     bj = np.array([b[1] for b in brackets])
     lo, hi, flo, fhi = (np.array([b[k] for b in brackets], dtype=float) for k in (2, 3, 4, 5))
 
-    def f(z):
-        return _rho_at(m, P[bi, 0], P[bi, 1], inc[bi], z) - _rho_at(m, P[bj, 0], P[bj, 1], inc[bj], z)
+    both = np.concatenate([bi, bj])
+    nb = len(bi)
+
+    def f(z):  # the two pieces of every bracket in one bisection
+        r = _rho_at(m, P[both, 0], P[both, 1], inc[both], np.concatenate([z, z]))
+        return r[:nb] - r[nb:]
 
     # the Illinois variant of regula falsi: superlinear, the bracket kept
     side = np.zeros(len(lo), dtype=int)

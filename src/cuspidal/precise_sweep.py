@@ -14,11 +14,10 @@ import flint
 import mpmath as mp
 import numpy as np
 
-from .float_pieces import Piece, abs_z
+from .float_pieces import Piece, bisect_crossings
 from .ik import exact_n_ik, exact_n_ik_rational
 from .kinematics import Manipulator
 from .tolerances import (
-    CROSS_BISECTIONS,
     MAX_SWAP_PAIRS,
     MAX_SWEEPS,
     PRECISE_DPS,
@@ -172,19 +171,9 @@ class PrecisePieces:
         return out
 
     def _float_seeds(self, pieces: list[Piece], levels) -> np.ndarray:
-        """``theta2`` where each piece meets its level, in doubles (a vectorized
-        bisection, as :func:`level_crossings`): the start of the refinement."""
-        br = np.array([p.branch for p in pieces])
-        lo = np.array([float(p.a) for p in pieces])
-        hi = np.array([float(p.b) for p in pieces])
-        inc = np.array([p.zb >= p.za for p in pieces])
-        lev = np.array([float(v) for v in levels])
-        for _ in range(CROSS_BISECTIONS):
-            mid = 0.5 * (lo + hi)
-            go_right = (abs_z(self.m, mid, br)[1] < lev) == inc
-            lo = np.where(go_right, mid, lo)
-            hi = np.where(go_right, hi, mid)
-        return 0.5 * (lo + hi)
+        """``theta2`` where each piece meets its level, in doubles (the bisection
+        of :func:`~cuspidal.float_pieces.level_crossings`): the start of the refinement."""
+        return bisect_crossings(self.m, pieces, [float(v) for v in levels])[0]
 
     def crossing(self, p: Piece, level, seed: float | None = None):
         """``rho`` where piece ``p`` meets ``|z| = level`` (an end if ``level`` is outside).
@@ -309,8 +298,8 @@ class PreciseKernel:
     def crossings(self, pieces, levels) -> np.ndarray:
         return np.array(self.geo.crossings(pieces, list(levels)), dtype=object)
 
-    def rho_at(self, th2, branch):
-        return self.geo.arc(th2, branch)[0]
+    def rhos_at(self, th2: list, branch: list) -> list:
+        return [self.geo.arc(t, b)[0] for t, b in zip(th2, branch)]
 
     def swap_levels(self, ps, z_a, z_b) -> list:
         return self.geo.swap_levels(ps, z_a, z_b)

@@ -54,10 +54,13 @@ class Region:
 def _slabs(m: Manipulator, kern, lv: list):
     """Slabs between consecutive levels, their pieces ordered by rho.
 
-    Returns ``levels, slab_pieces, mids, band_rho, order, swaps`` where
-    ``swaps`` lists the levels of crossings found inside a slab (pieces whose
-    order at a fraction ``kern.fracs`` of the slab's height differs from the
-    order at its middle): empty when the levels are complete.
+    Returns ``levels, slab_pieces, mids, band_rho, order, events, swaps``
+    where ``events`` is the ``rho`` of every piece on every event line it
+    touches (:func:`_events`; its crossings found in the same call of
+    ``kern.crossings`` as the slabs' own) and ``swaps`` lists the levels of
+    crossings found inside a slab (pieces whose order at a fraction
+    ``kern.fracs`` of the slab's height differs from the order at its
+    middle): empty when the levels are complete.
     """
     pieces = kern.pieces
     lv = sorted(lv)
@@ -85,7 +88,12 @@ def _slabs(m: Manipulator, kern, lv: list):
             for i in idx:
                 all_p.append(i)
                 all_l.append(mids[s][f])
-    rho_all = kern.crossings([pieces[i] for i in all_p], all_l)
+    touch, ends, todo = _events(kern, levels, slab_pieces)
+    n_slab = len(all_p)
+    rho_all = kern.crossings([pieces[i] for i in all_p] + [pieces[i] for _, i in todo],
+                             all_l + [levels[s] for s, _ in todo])
+    ends.update({key: r if kern.precise else float(r)
+                 for key, r in zip(todo, rho_all[n_slab:])})
     band_rho: list[np.ndarray] = []
     order: list[list[int]] = []
     swaps: list[float] = []
@@ -100,7 +108,7 @@ def _slabs(m: Manipulator, kern, lv: list):
             if not np.array_equal(np.argsort(r3[f]), o):
                 z_a, z_b = sorted((mids[s][f], mids[s][0]))
                 swaps += kern.swap_levels([pieces[i] for i in idx], z_a, z_b)
-    return levels, slab_pieces, [mm[0] for mm in mids], band_rho, order, swaps
+    return levels, slab_pieces, [mm[0] for mm in mids], band_rho, order, (touch, ends), swaps
 
 
 def _sweep(m: Manipulator, kern, lv: list):
@@ -137,33 +145,35 @@ def _sample_bands(m: Manipulator, kern, levels, mids, band_rho):
     return owners, S, kern.count(S)
 
 
-def _event_rho(m: Manipulator, kern, levels, order, etol):
-    """``rho`` of every piece on every event line it touches (its end or a crossing).
+def _events(kern, levels, slab_pieces):
+    """The pieces touching every event line: at an end, or crossing it.
 
-    Returns ``touch`` (per level, the pieces touching it) and ``ends``
-    (``(level, piece) -> rho``).
+    The pieces touching level ``s`` are those of the slabs below and above
+    it.  Returns ``touch`` (per level, the pieces touching it), ``ends``
+    (``(level, piece) -> rho`` for the pieces with an end on the level) and
+    ``todo`` (the ``(level, piece)`` pairs that cross it, whose ``rho`` is a
+    crossing).
     """
     pieces = kern.pieces
+    etol = kern.level_tol(levels[-1])
     touch: list[tuple[int, list[int]]] = []
-    ends: dict[tuple[int, int], float] = {}
+    at_end: list[tuple[tuple[int, int], float, int]] = []
     todo: list[tuple[int, int]] = []
     for s in range(len(levels)):
         ze = levels[s]
-        below = order[s - 1] if s > 0 else []
-        touching = sorted(set(below) | set(order[s]))
+        below = slab_pieces[s - 1] if s > 0 else []
+        touching = sorted(set(below) | set(slab_pieces[s]))
         touch.append((s, touching))
         for i in touching:
             p = pieces[i]
             if abs(p.za - ze) <= etol:
-                ends[(s, i)] = kern.rho_at(p.a, p.branch)
+                at_end.append(((s, i), p.a, p.branch))
             elif abs(p.zb - ze) <= etol:
-                ends[(s, i)] = kern.rho_at(p.b, p.branch)
+                at_end.append(((s, i), p.b, p.branch))
             else:
                 todo.append((s, i))
-    crossed = kern.crossings([pieces[i] for _, i in todo], [levels[s] for s, _ in todo])
-    ends.update({key: r if kern.precise else float(r)
-                 for key, r in zip(todo, crossed)})
-    return touch, ends
+    rho = kern.rhos_at([a for _, a, _ in at_end], [b for *_, b in at_end])
+    return touch, {key: r for (key, _, _), r in zip(at_end, rho)}, todo
 
 
 def _level_gaps(m: Manipulator, kern, level, rho_at: dict, etol):
@@ -173,12 +183,9 @@ def _level_gaps(m: Manipulator, kern, level, rho_at: dict, etol):
     below a curve's top) make the line part of the curve there, so the gaps
     inside their ``rho``-intervals (``flat``) join nothing.
     """
-    flat = []
-    for p in kern.pieces:
-        if abs(p.za - level) <= etol and abs(p.zb - level) <= etol:
-            ra = kern.rho_at(p.a, p.branch)
-            rb = kern.rho_at(p.b, p.branch)
-            flat.append((min(ra, rb), max(ra, rb)))
+    on = [p for p in kern.pieces if abs(p.za - level) <= etol and abs(p.zb - level) <= etol]
+    rho = kern.rhos_at([p.a for p in on] + [p.b for p in on], [p.branch for p in on] * 2)
+    flat = [(min(ra, rb), max(ra, rb)) for ra, rb in zip(rho[: len(on)], rho[len(on):])]
     values = list(rho_at.values()) + [v for f in flat for v in f]
     merged = kern.merge(values)
     gaps = [merged[0] / 2] if merged else [1.0]
@@ -188,12 +195,13 @@ def _level_gaps(m: Manipulator, kern, level, rho_at: dict, etol):
     return gaps, flat
 
 
-def _join_bands(m, kern, levels, order, uf: UnionFind, etol) -> set:
+def _join_bands(m, kern, levels, order, events, uf: UnionFind, etol) -> set:
     """Join the bands of consecutive slabs through the gaps of each level.
 
-    Returns the classes of the bands meeting the axis ``z = 0``.
+    ``events`` is ``(touch, ends)`` of :func:`_slabs`.  Returns the classes of
+    the bands meeting the axis ``z = 0``.
     """
-    touch, ends = _event_rho(m, kern, levels, order, etol)
+    touch, ends = events
     touches_axis = set()
     for s, touching in touch:
         below = order[s - 1] if s > 0 else []
@@ -290,7 +298,7 @@ def _sweep_regions(m: Manipulator, kern, node_levels: list):
     """
     pieces = kern.pieces
     lv = [0.0 * pieces[0].za] + [p.za for p in pieces] + [p.zb for p in pieces] + node_levels
-    levels, slab_pieces, mids, band_rho, order = _sweep(m, kern, lv)
+    levels, slab_pieces, mids, band_rho, order, events = _sweep(m, kern, lv)
     nsl = len(levels)
     owners, S, counts = _sample_bands(m, kern, levels, mids, band_rho)
     uf = UnionFind()
@@ -300,6 +308,6 @@ def _sweep_regions(m: Manipulator, kern, node_levels: list):
     for s in range(nsl):
         uf.union((nsl - 1, 0), (s, len(order[s])))
     etol = kern.level_tol(levels[-1])
-    touches_axis = _join_bands(m, kern, levels, order, uf, etol)
+    touches_axis = _join_bands(m, kern, levels, order, events, uf, etol)
     regions = _recounted_regions(m, kern, uf, owners, counts, S, touches_axis, (nsl - 1, 0))
     return regions, np.array([float(v) for v in levels])

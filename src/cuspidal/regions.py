@@ -103,8 +103,11 @@ class _FloatKernel:
     def crossings(self, pieces: list[Piece], levels) -> np.ndarray:
         return level_crossings(self.m, pieces, np.array(levels, dtype=float))
 
-    def rho_at(self, th2, branch):
-        return float(abs_z(self.m, th2, branch)[0])
+    def rhos_at(self, th2: list, branch: list) -> list[float]:
+        """``rho`` of the curve points at the parameters ``th2`` of the pieces of ``branch``."""
+        if not th2:
+            return []
+        return abs_z(self.m, np.array(th2, dtype=float), np.array(branch))[0].tolist()
 
     def swap_levels(self, ps, z_a, z_b) -> list:
         return swap_levels(self.m, ps, z_a, z_b)
