@@ -42,6 +42,8 @@ The nodes are in :mod:`cuspidal.nodes`.
 """
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 from numpy.typing import ArrayLike
 
@@ -191,12 +193,9 @@ def _count_cusps_flat(d3: np.ndarray, d4: np.ndarray, r2: np.ndarray) -> np.ndar
         chain, ok = sturm_chain(cusp_sextic(d3, d4, r2))
     a2, a1, b2, b1 = _admissible_bounds(d3, d4, r2)
     inf = np.full_like(d3, np.inf)
-    with np.errstate(all="ignore"):
-        n = (
-            sign_variations(chain, -inf) - sign_variations(chain, a2)
-            + sign_variations(chain, a1) - sign_variations(chain, b2)
-            + sign_variations(chain, b1) - sign_variations(chain, inf)
-        )
+    with np.errstate(all="ignore"):  # the six ends in one pass
+        v = sign_variations(chain, np.stack([-inf, a2, a1, b2, b1, inf], axis=-1))
+    n = v[:, 0] - v[:, 1] + v[:, 2] - v[:, 3] + v[:, 4] - v[:, 5]
     out = 2 * n
     if np.any(~ok):
         *_, adm = _cusp_candidates(d3[~ok], d4[~ok], r2[~ok])
@@ -235,8 +234,21 @@ def cusp_points(m: Manipulator) -> CuspPoints:
     ``theta2 = phi(theta3) +- arccos g(theta3)`` (module docstring).
     """
     check_manipulator(m)
-    if m.r3 != 0.0:
-        return _cusp_points_r3(m)
+    return _cached_cusp_points(m)
+
+
+@lru_cache(maxsize=1024)
+def _cached_cusp_points(m: Manipulator) -> CuspPoints:
+    """:func:`cusp_points`, computed once per manipulator (read-only arrays):
+    the sweep, its pieces and the degeneracy all need them."""
+    cp = _cusp_points_r3(m) if m.r3 != 0.0 else _cusp_points_r0(m)
+    cp.points.setflags(write=False)
+    cp.theta.setflags(write=False)
+    return cp
+
+
+def _cusp_points_r0(m: Manipulator) -> CuspPoints:
+    """:func:`cusp_points` for ``r3 = 0``."""
     t, th3, c2, A, B, ok = _cusp_candidates(m.d3, m.d4, m.r2)
     thetas = []
     for ti in t[ok]:

@@ -92,15 +92,29 @@ def polish_root(coeffs: np.ndarray, t: float, iterations: int,
         The polished root.
     """
     dc = np.polyder(coeffs)
+    if np.ndim(coeffs) == 1 and np.ndim(t) == 0:  # Horner in Python floats: np.polyval's
+        # operations (from 0, ``y * x + c``), without its overhead per call
+        c, dc, t = [float(v) for v in coeffs], [float(v) for v in dc], float(t)
+        value = _horner
+    else:
+        c, value = coeffs, np.polyval
     for _ in range(iterations):
-        d = np.polyval(dc, t)
+        d = value(dc, t)
         if d == 0:
             break
-        step = np.polyval(coeffs, t) / d
+        step = value(c, t) / d
         if max_step is not None and (not np.isfinite(step) or abs(step) > max_step * (1 + abs(t))):
             break
         t = t - step
     return t
+
+
+def _horner(c: list[float], x: float) -> float:
+    """``np.polyval(c, x)`` for a float ``x``: the same operations in Python floats."""
+    y = 0.0
+    for v in c:
+        y = y * x + v
+    return y
 
 
 def sturm_chain(c: np.ndarray) -> tuple[list[np.ndarray], np.ndarray]:
@@ -143,10 +157,15 @@ def sturm_chain(c: np.ndarray) -> tuple[list[np.ndarray], np.ndarray]:
 
 
 def _chain_values(chain: list[np.ndarray], x: np.ndarray) -> np.ndarray:
-    """Values of every member of a chain at ``x`` (sign at ``+-inf``)."""
+    """Values of every member of a chain at ``x`` (sign at ``+-inf``).
+
+    ``x`` has one point per row, shape ``(k,)``, or several, shape ``(k, j)``.
+    """
     vals = []
     for p in chain:
         deg = p.shape[-1] - 1
+        if x.ndim == p.ndim:  # several points per row: the coefficients broadcast over them
+            p = p[..., None, :]
         if np.all(np.isfinite(x)):
             v = p[..., 0]
             for k in range(1, deg + 1):
@@ -170,12 +189,12 @@ def sign_variations(chain: list[np.ndarray], x: ArrayLike) -> np.ndarray:
     ----------
     chain : list of ndarray
         As returned by :func:`sturm_chain`.
-    x : ndarray, shape (k,)
-        One point per row.
+    x : ndarray, shape (k,) or (k, j)
+        One point per row, or ``j`` points per row (evaluated in one pass).
 
     Returns
     -------
-    ndarray of int, shape (k,)
+    ndarray of int, shape (k,) or (k, j)
         Zeros are skipped, as Sturm's theorem asks.  The number of distinct
         real roots in ``(a, b]`` is ``V(a) - V(b)``.
     """

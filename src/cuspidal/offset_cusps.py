@@ -66,7 +66,7 @@ def _count_cusps_flat_r3(d3: np.ndarray, d4: np.ndarray, r2: np.ndarray,
     inf = np.full((len(d3), 1), np.inf)
     ends = np.concatenate([-inf, b, inf], axis=-1)  # e_0 = -inf, the roots, +inf padding
     with np.errstate(all="ignore"):
-        v = [sign_variations(chain, ends[:, j]) for j in range(10)]
+        v = sign_variations(chain, ends[:, :10]).T  # the ten ends in one pass
     # H > 0 on (-inf, e_1] (even degree, leading coefficient > 0) and its sign
     # alternates at each real root: the admissible intervals are
     # (e_j, e_{j+1}] for even j; past the last root both ends are +inf (no
