@@ -35,7 +35,7 @@ help:
 	@echo "make browser    headless-chromium check of the built book (after make book)"
 	@echo "make pdf        the whole book as one PDF -> $(PDF) (installs TeX Live with apt if missing)"
 	@echo "make data       recompute data/ (CAD cells, Table 4, the cell sweep, the atlas, the split cells; ~10 min)"
-	@echo "make bench      time the library's hot paths (classify, count_cusps, classify with r3)"
+	@echo "make bench      time the library's hot paths (classify, count_cusps, classify with r3), with ratios to BENCH_BASE=HEAD~1"
 	@echo "make atlas      dense atlas of the parameter box on dask (ATLAS_N=100: 10^6 points, 1.5-3.5 h on 2 cores)"
 	@echo "make explorer   recompute the explorer page's static data in book/explorer (~5 min)"
 	@echo "make lock       recompile requirements.txt from pyproject.toml"
@@ -151,9 +151,14 @@ browser: $(STAMP)
 data: $(STAMP)
 	$(PY) -m cuspidal data all --workers 2
 
+# The figures of this tree against BENCH_BASE (default HEAD~1), measured in
+# one run, alternately, in a temporary git worktree (benchmarks/compare.py).
+BENCH_BASE ?= HEAD~1
+BENCH_ROUNDS ?= 3
 bench: $(STAMP)
 	$(PY) benchmarks/bench_library.py
 	$(PY) benchmarks/bench_offset.py
+	$(PY) benchmarks/compare.py --base $(BENCH_BASE) --rounds $(BENCH_ROUNDS)
 
 # --- notebooks executed in place -------------------------------------------
 # Stream outputs are merged after execution: how a kernel splits its stdout
