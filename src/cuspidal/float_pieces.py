@@ -117,21 +117,25 @@ def monotone_pieces(m: Manipulator) -> list[Piece]:
 
 
 def _height(m: Manipulator, branch: np.ndarray):
-    """``theta -> |z|`` along the pieces of ``branch`` (an array), as :func:`abs_z` computes it.
+    """``(theta, buffers) -> |z|`` along the pieces of ``branch`` (an array), as :func:`abs_z` computes it.
 
-    The predicate of the bisections: only ``|z|``, with the same operations
-    as :func:`cuspidal.singularities.arc_point` (r3 = 0) or
-    :func:`cuspidal.offset_pieces.section_height` (r3 != 0), so the values
-    are those of :func:`abs_z` to the bit.
+    The predicate of the bisections: only ``|z|``, with the operations of
+    :func:`cuspidal.singularities.arc_point` (r3 = 0: ``|-A sin theta2|``,
+    ``A = d3 + d4 cos theta3``, ``theta3`` of ``f2_theta3``, in place in the
+    three buffers) or :func:`cuspidal.offset_pieces.section_height` (r3 != 0),
+    so the values are those of :func:`abs_z` to the bit.
     """
     if m.r3 != 0.0:
-        return lambda th: offset_pieces.section_height(m, th)
+        return lambda th, x, y, w: offset_pieces.section_height(m, th)
     d3, d4, r2 = m.d3, m.d4, m.r2
     branch_pi = branch * np.pi  # the shift of f2_theta3
-    def height(th2):
-        c2 = np.cos(th2)
-        th3 = np.arctan2(r2 * c2, 1.0 + d3 * c2) + branch_pi
-        return np.abs(-(d3 + d4 * np.cos(th3)) * np.sin(th2))
+
+    def height(th2, x, y, w):
+        np.cos(th2, out=w)  # c2
+        np.arctan2(np.multiply(w, r2, out=y), np.add(np.multiply(w, d3, out=x), 1.0, out=x), out=x)
+        np.add(x, branch_pi, out=x)  # theta3
+        np.add(np.multiply(np.cos(x, out=x), d4, out=x), d3, out=x)  # A
+        return np.abs(np.multiply(x, np.sin(th2, out=w), out=x), out=x)  # |A s2| = |-A s2|
     return height
 
 
@@ -148,11 +152,13 @@ def bisect_crossings(m: Manipulator, pieces: list[Piece], level) -> tuple[np.nda
     lev = np.array([float(v) for v in level]) if isinstance(level, list) else \
         np.asarray(level, dtype=float)
     height = _height(m, br)
-    for _ in range(CROSS_BISECTIONS):
-        mid = 0.5 * (lo + hi)
-        go_right = (height(mid) < lev) == inc
-        lo = np.where(go_right, mid, lo)
-        hi = np.where(go_right, hi, mid)
+    mid, x, y, w = (np.empty_like(lo) for _ in range(4))
+    right = np.empty(lo.shape, dtype=bool)
+    for _ in range(CROSS_BISECTIONS):  # mid = (lo + hi) / 2; go right where (|z| < level) == inc
+        np.multiply(np.add(lo, hi, out=mid), 0.5, out=mid)
+        np.equal(np.less(height(mid, x, y, w), lev, out=right), inc, out=right)
+        np.copyto(lo, mid, where=right)
+        np.copyto(hi, mid, where=np.logical_not(right, out=right))
     return 0.5 * (lo + hi), br
 
 

@@ -276,16 +276,24 @@ def _rho_at(m: Manipulator, a, b, inc, level) -> np.ndarray:
     lo, hi = np.array(a, dtype=float), np.array(b, dtype=float)
     lev2 = np.asarray(level, dtype=float) ** 2
     d3, d4, r2, r32 = m.d3, m.d4, m.r2, m.r3 * m.r3
+    # in place (no temporaries: the grid of levels makes long arrays), the
+    # operations of  mid = (lo + hi) / 2,  A = d3 + d4 c3,  D = d3 s3 - r2 c3,
+    # below = (A^2 + r3^2) D^2 - A^2 s3 s3 < level^2 D^2  (z^2 = F / D^2 < level^2)
+    mid, c3, s3, A, D, t, u = (np.empty_like(lo) for _ in range(7))
+    right = np.empty(lo.shape, dtype=bool)
     for _ in range(CROSS_BISECTIONS):
-        mid = 0.5 * (lo + hi)
-        c3, s3 = np.cos(mid), np.sin(mid)
-        A = d3 + d4 * c3
-        D = d3 * s3 - r2 * c3
-        A2, D2 = A * A, D * D
-        below = (A2 + r32) * D2 - A2 * s3 * s3 < lev2 * D2  # z^2 = F / D^2 < level^2
-        right = below == inc
-        lo = np.where(right, mid, lo)
-        hi = np.where(right, hi, mid)
+        np.multiply(np.add(lo, hi, out=mid), 0.5, out=mid)
+        np.cos(mid, out=c3)
+        np.sin(mid, out=s3)
+        np.add(np.multiply(c3, d4, out=A), d3, out=A)
+        np.subtract(np.multiply(s3, d3, out=D), np.multiply(c3, r2, out=t), out=D)
+        np.multiply(A, A, out=A)  # A^2
+        np.multiply(D, D, out=D)  # D^2
+        np.multiply(np.add(A, r32, out=t), D, out=t)
+        np.subtract(t, np.multiply(np.multiply(A, s3, out=u), s3, out=u), out=t)
+        np.equal(np.less(t, np.multiply(D, lev2, out=u), out=right), inc, out=right)
+        np.copyto(lo, mid, where=right)
+        np.copyto(hi, mid, where=np.logical_not(right, out=right))
     # ``lo, hi`` are (nearly) adjacent doubles.  Where a piece is steep in
     # theta3 (near a fold with small D: |d(rho, z)/d theta3| of 1e3 and more)
     # one ulp of theta3 moves rho by 1e-13, so rho is interpolated linearly in

@@ -101,11 +101,13 @@ def _slabs(m: Manipulator, kern, lv: list):
     for s, idx in enumerate(slab_pieces):
         r3 = rho_all[pos : pos + len(fracs) * len(idx)].reshape(len(fracs), len(idx))
         pos += len(fracs) * len(idx)
-        o = np.argsort(r3[0])
+        srt = np.argsort(r3, axis=-1)  # the order of the pieces at every fraction, row by row
+        o = srt[0]
         band_rho.append(r3[0][o])
         order.append([idx[j] for j in o])
+        differ = np.any(srt[1:] != o, axis=-1)
         for f in range(1, len(fracs)):
-            if not np.array_equal(np.argsort(r3[f]), o):
+            if differ[f - 1]:
                 z_a, z_b = sorted((mids[s][f], mids[s][0]))
                 swaps += kern.swap_levels([pieces[i] for i in idx], z_a, z_b)
     return levels, slab_pieces, [mm[0] for mm in mids], band_rho, order, (touch, ends), swaps

@@ -35,6 +35,7 @@ name, an alias or a label.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from fractions import Fraction
 from functools import lru_cache
@@ -125,6 +126,8 @@ class Surface:
         ``(d3, d4, r2)``: ``0`` where ``p = 0``, ``inf`` where the gradient
         vanishes and ``p != 0``.  A float for scalar arguments, else an array.
         """
+        if all(isinstance(v, (float, int, np.floating, np.integer)) for v in (d3, d4, r2)):
+            return self._scalar_distance(d3, d4, r2)
         p = np.asarray(self.value(d3, d4, r2), dtype=float)
         g3, g4, g2 = self.gradient(d3, d4, r2)
         # the squares are summed in the CAD's order (d3, r2, d4), as the CAD's
@@ -134,6 +137,18 @@ class Surface:
             dist = np.abs(p) / gn
         dist = np.where(gn == 0, np.where(p == 0, 0.0, np.inf), dist)
         return float(dist) if dist.ndim == 0 else dist
+
+
+    def _scalar_distance(self, d3, d4, r2) -> float:
+        """:meth:`distance` at one point, in Python floats (the same operations)."""
+        value, grad = _compiled(self.name)
+        d3, d4, r2 = float(d3), float(d4), float(r2)
+        p = float(value(d3, d4, r2))
+        g3, g4, g2 = (float(g) for g in grad(d3, d4, r2))
+        gn = math.sqrt(g3 * g3 + g2 * g2 + g4 * g4)  # in the CAD's order, as below
+        if gn == 0.0:
+            return 0.0 if p == 0.0 else math.inf
+        return abs(p) / gn
 
 
 def _evaluate(fun, d3, d4, r2):
