@@ -101,3 +101,30 @@ def test_union_find_against_graph_components(edges):
     for a in range(16):
         for b in range(16):
             assert (uf.find(a) == uf.find(b)) == (lab[a] == lab[b])
+
+
+def test_sign_variations_at_several_points_per_row_equal_one_column_at_a_time():
+    """The (k, j) form (one pass) against j calls with one point per row."""
+    rng = np.random.default_rng(12)
+    c = rng.normal(size=(50, 7))
+    chain, _ = sturm_chain(c)
+    x = np.column_stack([np.full(50, -np.inf), rng.normal(size=(50, 4)) * 3, np.full(50, np.inf)])
+    x[::7, 2] = 0.0
+    got = sign_variations(chain, x)
+    assert got.shape == (50, 6)
+    for j in range(6):
+        assert got[:, j].tolist() == sign_variations(chain, x[:, j]).tolist()
+
+
+def test_polish_root_of_one_root_is_the_polyval_iteration():
+    """The scalar route (Horner in Python floats) against Newton written with np.polyval."""
+    rng = np.random.default_rng(13)
+    for _ in range(200):
+        co, t = rng.normal(size=rng.integers(3, 8)), float(rng.normal())
+        want, dc = t, np.polyder(co)
+        for _ in range(5):
+            d = np.polyval(dc, want)
+            if d == 0:
+                break
+            want = want - np.polyval(co, want) / d
+        assert polish_root(co, t, 5) == want

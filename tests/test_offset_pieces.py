@@ -87,3 +87,13 @@ def test_fold_gap_is_small_only_near_a_fold_merge():
     assert fold_gap(Manipulator(2, 1.5, 1, r3=0.3)) > 1e-4
     with pytest.raises(ValueError, match="r3 must be != 0"):
         fold_gap(Manipulator(2, 1.5, 1))
+
+
+def test_section_height_is_the_z_of_section_point():
+    """The height alone (the bisections' predicate) against section_point, to the bit."""
+    from cuspidal.offset_pieces import section_height
+
+    th = np.linspace(-np.pi, np.pi, 2001)
+    for m in (Manipulator(2, 1.5, 1, r3=0.3), Manipulator(0.21, 0.25, 0.19, r3=-1.0)):
+        z = section_point(m, th)[1]
+        assert np.array_equal(section_height(m, th), z)
