@@ -35,7 +35,7 @@ help:
 	@echo "make browser    headless-chromium check of the built book (after make book)"
 	@echo "make pdf        the whole book as one PDF -> $(PDF) (reuses make book's executions; installs TeX Live with apt if missing)"
 	@echo "make data       recompute data/ (CAD cells, Table 4, the cell sweep, the atlas, the split cells; ~10 min)"
-	@echo "make bench      time the library's hot paths (classify, count_cusps, classify with r3)"
+	@echo "make bench      time the library's hot paths (classify, classify_many, count_cusps, locate_cells, classify with r3), with ratios to BENCH_BASE=HEAD~1"
 	@echo "make atlas      dense atlas of the parameter box on dask (ATLAS_N=100: 10^6 points, about 2.5 min on 2 loaded cores)"
 	@echo "make explorer   recompute the explorer page's static data in book/explorer (~5 min)"
 	@echo "make lock       recompile requirements.txt from pyproject.toml"
@@ -157,11 +157,16 @@ browser: $(STAMP)
 data: $(STAMP)
 	$(PY) -m cuspidal data all --workers 2
 
+# The figures of this tree against BENCH_BASE (default HEAD~1), measured in
+# one run, alternately, in a temporary git worktree (benchmarks/compare.py).
+BENCH_BASE ?= HEAD~1
+BENCH_ROUNDS ?= 3
 bench: $(STAMP)
 	$(PY) benchmarks/bench_library.py
 	$(PY) benchmarks/bench_offset.py
 	$(PY) benchmarks/bench_locate.py
 	$(PY) benchmarks/bench_many.py
+	$(PY) benchmarks/compare.py --base $(BENCH_BASE) --rounds $(BENCH_ROUNDS)
 
 # --- notebooks executed in place -------------------------------------------
 # Stream outputs are merged after execution: how a kernel splits its stdout
