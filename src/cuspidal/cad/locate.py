@@ -21,7 +21,7 @@ from .decomposition import cad
 from .flintpoly import frac, specialise, univariate
 from .roots import stack
 
-__all__ = ["OnBoundaryError", "locate_cell"]
+__all__ = ["OnBoundaryError", "check_keywords", "locate_cell"]
 
 
 class OnBoundaryError(ValueError):
@@ -119,6 +119,18 @@ def _zone(x3: Fraction, d3) -> int:
     return i
 
 
+def check_keywords(function: str, args: tuple, d3, d4, r2) -> None:
+    """The coordinates of ``function`` given by keyword, all three: else a
+    ``TypeError`` that names the CAD's order (``d3, r2, d4``) and the public one."""
+    if args:
+        raise TypeError(f"{function} takes its coordinates by keyword: {function}(d3=..., d4=..., r2=...) "
+                        f"(got {len(args)} positional argument{'s' if len(args) != 1 else ''}; "
+                        "the CAD's order d3, r2, d4 differs from the public d3, d4, r2)")
+    missing = [n for n, v in (("d3", d3), ("d4", d4), ("r2", r2)) if v is None]
+    if missing:
+        raise TypeError(f"{function} needs d3=, d4= and r2=; missing {', '.join(missing)}")
+
+
 def locate_cell(*args, d3=None, d4=None, r2=None) -> tuple[int, int, int]:
     """Label ``(i, j, k)`` of the open cell holding the point, keyword-only.
 
@@ -148,13 +160,7 @@ def locate_cell(*args, d3=None, d4=None, r2=None) -> tuple[int, int, int]:
     >>> locate_cell(d3=0.21, d4=0.05, r2=0.1)
     (1, 1, 1)
     """
-    if args:
-        raise TypeError("locate_cell takes its coordinates by keyword: locate_cell(d3=..., d4=..., r2=...) "
-                        f"(got {len(args)} positional argument{'s' if len(args) != 1 else ''}; "
-                        "the CAD's order d3, r2, d4 differs from the public d3, d4, r2)")
-    missing = [n for n, v in (("d3", d3), ("d4", d4), ("r2", r2)) if v is None]
-    if missing:
-        raise TypeError(f"locate_cell needs d3=, d4= and r2=; missing {', '.join(missing)}")
+    check_keywords("locate_cell", args, d3, d4, r2)
     x3, x2, x4 = _exact(d3, "d3"), _exact(r2, "r2"), _exact(d4, "d4")
     i = _zone(x3, d3)
     try:

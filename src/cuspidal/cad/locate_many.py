@@ -43,7 +43,7 @@ from ..tolerances import LOCATE_CHUNK, LOCATE_ERROR_INFLATION
 from ..validation import check_supported, positive_array
 from .decomposition import cad
 from .flintpoly import NAMES, frac, univariate
-from .locate import OnBoundaryError, locate_cell
+from .locate import OnBoundaryError, check_keywords, locate_cell
 
 __all__ = ["BOUNDARY_LABEL", "locate_cells"]
 
@@ -320,13 +320,7 @@ def locate_cells(*args, d3=None, d4=None, r2=None, on_boundary: str = "raise") -
     >>> locate_cells(d3=[0.21, 1.0], d4=[0.05, 0.3], r2=[0.1, 0.3], on_boundary="mark").tolist()
     [[1, 1, 1], [0, 0, 0]]
     """
-    if args:
-        raise TypeError("locate_cells takes its coordinates by keyword: locate_cells(d3=..., d4=..., r2=...) "
-                        f"(got {len(args)} positional argument{'s' if len(args) != 1 else ''}; "
-                        "the CAD's order d3, r2, d4 differs from the public d3, d4, r2)")
-    missing = [n for n, v in (("d3", d3), ("d4", d4), ("r2", r2)) if v is None]
-    if missing:
-        raise TypeError(f"locate_cells needs d3=, d4= and r2=; missing {', '.join(missing)}")
+    check_keywords("locate_cells", args, d3, d4, r2)
     if not isinstance(on_boundary, str) or on_boundary not in _ON_BOUNDARY:
         raise ValueError(f"on_boundary must be 'raise' or 'mark'; got {on_boundary!r}")
     x3, x4, x2 = _points(d3, d4, r2)
