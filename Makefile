@@ -198,7 +198,7 @@ ATLAS_WORKERS ?= 2
 ATLAS_EVERY ?= 5
 ATLAS_SCHEDULER ?=
 atlas: $(STAMP)
-	$(PY) -m cuspidal.dense_atlas --n $(ATLAS_N) --workers $(ATLAS_WORKERS) \
+	$(PY) -m cuspidal.studies.dense_atlas --n $(ATLAS_N) --workers $(ATLAS_WORKERS) \
 	    --downsample $(ATLAS_EVERY) $(if $(ATLAS_SCHEDULER),--scheduler $(ATLAS_SCHEDULER),)
 
 # The explorer's static files (committed; deterministic): slice data, the 3D

@@ -3,7 +3,7 @@
     .venv/bin/python benchmarks/bench_atlas.py [--points 300] [--n 12] [--out data/dense_atlas/bench.json]
 
 Measures manipulators per second of the atlas's unit of work
-(:func:`cuspidal.dense_atlas.classify_rows`: ``classify`` plus the cell label)
+(:func:`cuspidal.studies.dense_atlas.classify_rows`: ``classify`` plus the cell label)
 in one process, then of a whole ``n^3`` run on a dask ``LocalCluster`` of 2
 single-threaded workers (scheduler, transfers and parquet writes included),
 and extrapolates the wall time of the ``100^3`` atlas on 2 and on 64 cores
@@ -21,7 +21,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from cuspidal import dense_atlas
+from cuspidal.studies import dense_atlas
 
 
 def main(argv=None) -> int:

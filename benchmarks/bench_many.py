@@ -16,7 +16,7 @@ import numpy as np
 from timing import best_of
 
 from cuspidal import classify, classify_many, criteria
-from cuspidal.dense_atlas.grid import BOX
+from cuspidal.studies.dense_atlas.grid import BOX
 
 
 def _points(n: int, seed: int = 0) -> np.ndarray:

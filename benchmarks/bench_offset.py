@@ -13,7 +13,7 @@ import numpy as np
 from timing import best_of, measured, per_call
 
 from cuspidal import Manipulator, classify, workspace_regions
-from cuspidal.classify import UnresolvedError
+from cuspidal.classification.result import UnresolvedError
 
 
 def _draws():

@@ -245,7 +245,7 @@ def critical_curve_reversals(m, n: int = 2_000_001) -> int:
     ``theta2`` and counts the points where the direction turns back, away from
     the axis ``rho = 0`` (where ``rho = |.|`` folds the curve).
     """
-    from cuspidal.singularities import arc_point
+    from cuspidal.singular.singularities import arc_point
 
     th2 = np.linspace(-np.pi, np.pi, n)
     total = 0
@@ -310,7 +310,7 @@ def offset_cusp_reversals(m, n: int = 400_001) -> int:
     Scans ``theta3``; where ``det J = d4 (A s3 + (A c2 + r3 s2) D)`` can vanish
     (``|A s3| <= W |D|``, ``W = sqrt(A^2 + r3^2)``) the singular point with
     ``A c2 + r3 s2 = -A s3 / D`` and ``-A s2 + r3 c2 >= 0`` is taken (solved as a
-    2x2 rotation, independently of :mod:`cuspidal.offset`), mapped by the
+    2x2 rotation, independently of :mod:`cuspidal.singular.offset`), mapped by the
     forward kinematics with ``theta1 = 0``, and the reversals of the image's
     direction along each run are counted (away from ``rho = 0``); twice that
     (the mirror half ``z < 0``).

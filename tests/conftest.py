@@ -18,6 +18,6 @@ os.environ.pop("MPLBACKEND", None)
 
 @pytest.fixture(scope="session")
 def repo_root():
-    from cuspidal import paths
+    from cuspidal.base import paths
 
     return paths.root()

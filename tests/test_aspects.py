@@ -88,7 +88,7 @@ def test_aspect_samples_lie_in_distinct_aspects(p):
 # --- the offset r3 != 0 ------------------------------------------------------
 
 from cuspidal import n_ik  # noqa: E402
-from cuspidal.aspects import aspect_index, solutions_per_aspect  # noqa: E402
+from cuspidal.features.aspects import aspect_index, solutions_per_aspect  # noqa: E402
 
 OFFSET = [
     (2, 1.5, 1, 0.3), (0.75, 0.85, 0.52, 0.05), (0.75, 0.85, 0.52, -0.3), (1, 2, 0.5, 0.3),
@@ -163,7 +163,7 @@ def test_offset_aspects_of_random_manipulators_against_sign_grid():
 
 def _on_tangency_surface(name, d3, r2, lo, hi):
     """A float d4 in (lo, hi) where the surface changes sign (bisection on exact signs)."""
-    from cuspidal import surfaces
+    from cuspidal.singular import surfaces
 
     s = surfaces.surface(name)
     sa = s.exact_sign(d3, lo, r2)
@@ -186,8 +186,8 @@ def test_exactly_on_a_tangency_surface_the_touching_point_is_one_crossing(name, 
 
     (A sign grid cannot check the point itself: the band between the touching
     curves is thinner than a pixel near the touching point.)"""
-    from cuspidal import surfaces
-    from cuspidal.classify import side_points
+    from cuspidal.classification.degeneracy import side_points
+    from cuspidal.singular import surfaces
 
     m = Manipulator(d3, _on_tangency_surface(name, d3, r2, lo, hi), r2)
     a = aspects(m)  # used to raise RuntimeError (cannot follow the curves)
@@ -206,7 +206,7 @@ def test_steep_f2_curves_at_small_r2(r2):
     ~1/r2), where both F1 lines cross it: the crossings are followed (this raised
     RuntimeError at r2 = 2.2e-5) and the counts are those at r2 = 0.1, which a
     sign grid checks (every separating surface has the same sign at both)."""
-    from cuspidal import surfaces
+    from cuspidal.singular import surfaces
 
     d3, d4 = 1.4861573707014775, 2.0708543362208953
     ref = Manipulator(d3, d4, 0.1)

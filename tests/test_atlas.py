@@ -1,12 +1,14 @@
-"""Tests of cuspidal.atlas: the committed grids are re-derived on seeded subsets."""
+"""Tests of cuspidal.studies.atlas: the committed grids are re-derived on seeded subsets."""
 import numpy as np
 import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose, assert_array_equal
 
-from cuspidal import Manipulator, atlas, cad, classify, count_cusps, is_generic, paths, tables
-from cuspidal.classify import SURFACES
+from cuspidal import Manipulator, cad, classify, count_cusps, is_generic
+from cuspidal.base import paths, tables
+from cuspidal.classification.degeneracy import SURFACES
+from cuspidal.studies import atlas
 
 from ._brute import genericity_closed_form
 

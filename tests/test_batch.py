@@ -1,6 +1,6 @@
-"""Tests of cuspidal.batch: ``classify_many`` against the certified ``classify``.
+"""Tests of cuspidal.classification.batch: ``classify_many`` against the certified ``classify``.
 
-The reference is ``data/classify_sample.csv`` (:mod:`cuspidal.classify_sample`),
+The reference is ``data/classify_sample.csv`` (:mod:`cuspidal.studies.classify_sample`),
 written by ``classify`` point by point (``cuspidal data sample``), never by
 ``classify_many``: 7,000 points uniform over the dense atlas box, 3,000
 log-uniform over the supported range and 100 within 1e-9 to 1e-3 (relative) of
@@ -18,8 +18,11 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from cuspidal import batch, classify, classify_many, surfaces, tables
-from cuspidal.classify_sample import (
+from cuspidal import classify, classify_many
+from cuspidal.base import tables
+from cuspidal.classification import batch
+from cuspidal.singular import surfaces
+from cuspidal.studies.classify_sample import (
     FIELDS,
     N_BOX,
     N_LOG,

@@ -15,9 +15,11 @@ import pytest
 import sympy as sp
 from numpy.testing import assert_allclose
 
-from cuspidal import cad, paths, symbolic
+from cuspidal import cad
+from cuspidal.base import paths
+from cuspidal.model import symbolic_family
 
-D3, D4, R2 = symbolic.SYM.d3, symbolic.SYM.d4, symbolic.SYM.r2
+D3, D4, R2 = symbolic_family.SYM.d3, symbolic_family.SYM.d4, symbolic_family.SYM.r2
 
 
 def _paper():
@@ -205,8 +207,9 @@ def test_cad_from_scratch_is_fast():
 
     cad.cad.cache_clear()
     cad.elimination.cache_clear()
-    for f in (symbolic.forward_kinematics, symbolic.det_jacobian, symbolic.ik_relation, symbolic.quartic,
-              symbolic.cusp_sextic, symbolic.critical_curve_R_Z):
+    for f in (symbolic_family.forward_kinematics, symbolic_family.det_jacobian,
+              symbolic_family.ik_relation, symbolic_family.quartic,
+              symbolic_family.cusp_sextic, symbolic_family.critical_curve_R_Z):
         f.cache_clear()
     t0 = time.process_time()
     c = cad.cad()

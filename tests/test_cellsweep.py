@@ -1,4 +1,4 @@
-"""Tests of cuspidal.cellsweep: the data/ files of the Analysis chapter are
+"""Tests of cuspidal.studies.cellsweep: the data/ files of the Analysis chapter are
 re-derived from the library, and the closed-form surfaces are checked against
 the library's crossing points."""
 from __future__ import annotations
@@ -9,8 +9,11 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
-from cuspidal import Manipulator, cad, cellsweep, crossing_points, is_generic, paths, tables, tolerances
-from cuspidal.cli import CELLS_COLUMNS
+from cuspidal import Manipulator, cad, crossing_points, is_generic
+from cuspidal.base import paths, tables, tolerances
+from cuspidal.cli.command import CELLS_COLUMNS
+from cuspidal.studies import cellsweep
+from cuspidal.studies.cell_samples import draw_samples
 
 from ._brute import n_crossings_predicted
 
@@ -95,7 +98,7 @@ def test_sweep_subset_rederived(cells):
 def test_samples_inside_their_cells(cells):
     rng = np.random.default_rng(7)
     for c in [cells[i] for i in rng.choice(len(cells), 4, replace=False)]:
-        pts = cellsweep.draw_samples(c, 3, np.random.default_rng([1, *c.label]))
+        pts = draw_samples(c, 3, np.random.default_rng([1, *c.label]))
         for d3, r2, d4 in pts:
             assert cad.locate_cell(d3=d3, r2=r2, d4=d4) == c.label
 

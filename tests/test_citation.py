@@ -72,7 +72,7 @@ def test_one_version_everywhere(repo_root, pyproject_version, cff):
 
 
 def test_cli_json_names_the_version(capsys, pyproject_version):
-    from cuspidal.cli import main
+    from cuspidal.cli.command import main
 
     assert main(["classify", "--d3", "2", "--d4", "1.5", "--r2", "1", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["version"] == pyproject_version

@@ -8,8 +8,10 @@ matplotlib.use("Agg")
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
-from cuspidal import Manipulator, classify, count_cusps, cusp_points, paths, workspace_regions  # noqa: E402
-from cuspidal.classify import DEGENERACY_TOL, UnresolvedError, degenerate_surface  # noqa: E402
+from cuspidal import Manipulator, classify, count_cusps, cusp_points, workspace_regions
+from cuspidal.base import paths  # noqa: E402
+from cuspidal.classification.degeneracy import DEGENERACY_TOL, degenerate_surface
+from cuspidal.classification.result import UnresolvedError
 from cuspidal.plotting import aspect_grid  # noqa: E402
 
 from ._brute import preimage_count, turns_of_critical_curves  # noqa: E402
@@ -79,7 +81,7 @@ def test_surfaces_are_the_cads_polynomials():
     import sympy as sp
 
     from cuspidal import cad
-    from cuspidal.classify import SURFACES
+    from cuspidal.classification.degeneracy import SURFACES
 
     syms = sp.symbols("d3 d4 r2", positive=True)
     ours = {name.split(" ")[0].split(":")[0]: f(*syms) for name, f in SURFACES.items()}
@@ -194,7 +196,7 @@ def test_formerly_unresolved_draw_is_classified_by_exact_counts():
 # --- the offset r3 != 0 -------------------------------------------------------------
 from dataclasses import replace  # noqa: E402
 
-from cuspidal.offset_degeneracy import FOLD_MERGE, LINE_FAMILY  # noqa: E402
+from cuspidal.workspace.offset_degeneracy import FOLD_MERGE, LINE_FAMILY  # noqa: E402
 
 from ._brute import offset_cusp_reversals  # noqa: E402
 from ._grid import diagonal_grid  # noqa: E402
@@ -261,7 +263,7 @@ def test_offset_classify_validates():
 def _fold_merge_point(r3=0.3):
     """A point where two folds of the singular set merge, by bisection on the number
     of folds along a segment of parameter space (offset.folds, exact roots)."""
-    from cuspidal.offset import folds
+    from cuspidal.singular.offset_arcs import folds
 
     a, b = np.array([2.0, 1.5, 1.0]), np.array([0.5, 2.0, 0.3])
 
@@ -335,7 +337,7 @@ def test_offset_classify_random_against_independent_routes():
 def test_unresolved_error_is_public():
     """The documented failure of ``classify`` is importable from the package itself."""
     import cuspidal
-    from cuspidal.classification import UnresolvedError as defined
+    from cuspidal.classification.result import UnresolvedError as defined
 
     assert cuspidal.UnresolvedError is defined is UnresolvedError
     assert "UnresolvedError" in cuspidal.__all__

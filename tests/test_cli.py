@@ -6,7 +6,7 @@ import sys
 
 import pytest
 
-from cuspidal.cli import main
+from cuspidal.cli.command import main
 
 
 def run_main(argv, capsys) -> tuple[int, str, str]:
@@ -88,7 +88,7 @@ def test_python_m_cuspidal_bad_argument_one_line_exit_2():
 
 def test_cli_could_not_compute_one_line_exit_3(capsys, monkeypatch):
     """A failure of the computation is one line on stderr, exit status 3."""
-    import cuspidal.cli as cli
+    import cuspidal.cli.command as cli
 
     def boom(m):
         raise RuntimeError("the sweep failed\non two lines")
@@ -115,7 +115,7 @@ def test_cli_version_and_help(capsys):
 
 def test_cli_json_has_schema_and_version(capsys):
     from cuspidal import __version__, classify
-    from cuspidal.cli import JSON_SCHEMA
+    from cuspidal.cli.command import JSON_SCHEMA
 
     assert main(["classify", "--d3", "2", "--d4", "1.5", "--r2", "1", "--json"]) == 0
     d = json.loads(capsys.readouterr().out)
@@ -124,7 +124,7 @@ def test_cli_json_has_schema_and_version(capsys):
 
 
 def test_write_data_bad_arguments():
-    from cuspidal.cli import write_data
+    from cuspidal.cli.command import write_data
 
     with pytest.raises(ValueError, match="target must be one of"):
         write_data("everything")
@@ -137,7 +137,7 @@ def test_data_cells_and_table4_rewrite_the_committed_files(tmp_path, monkeypatch
     committed bytes."""
     import shutil
 
-    from cuspidal import paths
+    from cuspidal.base import paths
 
     committed = paths.data_dir()
     root = tmp_path / "root"
@@ -153,7 +153,7 @@ def test_data_cells_and_table4_rewrite_the_committed_files(tmp_path, monkeypatch
 # --- the offset r3 (--r3) -----------------------------------------------------------
 def test_cli_r3_text_and_json(capsys):
     from cuspidal import __version__, classify
-    from cuspidal.cli import JSON_SCHEMA
+    from cuspidal.cli.command import JSON_SCHEMA
 
     assert main(["classify", "--d3", "2", "--d4", "1.5", "--r2", "1", "--r3", "0.3"]) == 0
     out = capsys.readouterr().out
@@ -244,7 +244,7 @@ def _as_dict_text(value) -> str:
 def test_csv_good_file_matches_classify(tmp_path, capsys):
     """Each output row holds the input's line number and values and classify()'s fields, in input order."""
     from cuspidal import Manipulator, classify
-    from cuspidal.csv_classify import RESULT_COLUMNS
+    from cuspidal.cli.csv_classify import RESULT_COLUMNS
 
     designs = [(2.0, 1.5, 1.0), (0.21, 0.05, 0.1), (0.75, 1.25, 1.0)]  # the last on A_zero: sides
     path = tmp_path / "d.csv"
@@ -313,7 +313,7 @@ def test_csv_r3_column(tmp_path, capsys):
 
 
 def test_csv_row_that_cannot_be_classified(tmp_path, capsys, monkeypatch):
-    import cuspidal.cli as cli
+    import cuspidal.cli.command as cli
 
     real = cli.classify
 

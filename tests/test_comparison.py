@@ -1,11 +1,12 @@
-"""Tests of cuspidal.comparison: the comparison with the paper's tables, its
+"""Tests of cuspidal.studies.comparison: the comparison with the paper's tables, its
 reason codes, the count of agreeing cells and the paper's claims."""
 from __future__ import annotations
 
 import pytest
 
-from cuspidal import cellsweep, comparison, paths, tables
-from cuspidal.comparison import Reason
+from cuspidal.base import paths, tables
+from cuspidal.studies import cellsweep, comparison
+from cuspidal.studies.comparison import Reason
 
 
 def _read(name):

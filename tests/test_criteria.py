@@ -15,7 +15,8 @@ import pytest
 import sympy as sp
 from numpy.testing import assert_allclose
 
-from cuspidal import Manipulator, cad, classify, count_cusps, criteria, node_points, symbolic
+from cuspidal import Manipulator, cad, classify, count_cusps, criteria, node_points
+from cuspidal.model import symbolic_family
 
 RANGE = (0.02, 5.0)  # log-uniform range of d3, d4, r2 of the random surveys
 #: a manipulator closer than this (relative, in d4) to a surface is "on" it
@@ -81,8 +82,8 @@ def test_quaternary_bound_against_discriminant_of_quartic():
 
 
 def _quartic_funcs():
-    S = symbolic.SYM
-    _, co = symbolic.quartic()
+    S = symbolic_family.SYM
+    _, co = symbolic_family.quartic()
     return [sp.lambdify((S.d3, S.d4, S.r2, S.R, S.Z), co[k], "numpy") for k in "abcde"]
 
 
@@ -95,7 +96,7 @@ def test_quadruple_root_on_the_quaternary_surface(d3, r2):
     import mpmath
 
     mpmath.mp.dps = 80
-    S = symbolic.SYM
+    S = symbolic_family.SYM
     q3, q2 = sp.nsimplify(d3), sp.nsimplify(r2)
     d4 = sp.sqrt(criteria.derive()["w_roots"][0].subs({S.d3: q3, S.r2: q2}))
     vals = {S.d3: q3, S.r2: q2, S.d4: d4}
@@ -103,7 +104,7 @@ def test_quadruple_root_on_the_quaternary_surface(d3, r2):
     def coeffs(poly_expr, var):
         return [mpmath.mpf(str(sp.N(c, 90))) for c in sp.Poly(sp.expand(poly_expr), var).all_coeffs()]
 
-    sext = symbolic.cusp_sextic().as_expr().subs(vals)
+    sext = symbolic_family.cusp_sextic().as_expr().subs(vals)
     roots = mpmath.polyroots(coeffs(sext, S.t), maxsteps=2000, extraprec=400)
     pairs = [(abs(x - y), x, y) for k, x in enumerate(roots) for y in roots[k + 1:]]
     gap, ra, rb = min(pairs, key=lambda p: p[0])
@@ -111,7 +112,7 @@ def test_quadruple_root_on_the_quaternary_surface(d3, r2):
     near = (ra + rb) / 2
     droots = mpmath.polyroots(coeffs(sp.diff(sext, S.t), S.t), maxsteps=2000, extraprec=400)
     t0 = mpmath.re(min(droots, key=lambda r: abs(r - near)))
-    P, _ = symbolic.quartic()
+    P, _ = symbolic_family.quartic()
     Pe = P.as_expr().subs(vals)
     E1 = sp.expand((1 + S.t**2) * sp.diff(Pe, S.t) - 4 * S.t * Pe)
     ev = lambda e: mpmath.mpf(str(sp.N(e.subs(S.t, sp.Float(str(t0), 85)), 85)))  # noqa: E731
@@ -137,7 +138,7 @@ def test_nodes_against_node_points():
 
 
 def test_closed_forms_equal_derived_expressions():
-    S = symbolic.SYM
+    S = symbolic_family.SYM
     der = criteria.derive()
     d3, d4, r2 = _sample(500, 5)
     sf = criteria.surfaces(d3, r2)
@@ -174,7 +175,7 @@ def test_scalar_and_broadcast():
 
 
 def _compare_with_classify(points):
-    from cuspidal.classify import UnresolvedError  # only to skip unresolved ones
+    from cuspidal.classification.result import UnresolvedError
 
     bad, skipped = [], 0
     for d3, d4, r2 in points:
@@ -249,7 +250,7 @@ def test_region_structure_constant_on_each_domain():
     topology_domains(lines=True), away from the surfaces."""
     from collections import Counter, defaultdict
 
-    from cuspidal.classify import UnresolvedError
+    from cuspidal.classification.result import UnresolvedError
 
     d3, d4, r2 = _sample(1000, 9)
     near = _near_surface(d3, d4, r2) | (np.abs(d4 - d3) / d4 < NEAR)

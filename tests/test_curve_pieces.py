@@ -3,10 +3,10 @@ import pytest
 from numpy.testing import assert_allclose
 
 from cuspidal import Manipulator
-from cuspidal.curve_pieces import Piece, abs_z, level_crossings, monotone_pieces, swap_levels
-from cuspidal.kinematics import fk
-from cuspidal.nodes import node_points
-from cuspidal.singularities import f2_theta3
+from cuspidal.features.nodes import node_points
+from cuspidal.model.kinematics import fk
+from cuspidal.singular.singularities import f2_theta3
+from cuspidal.workspace.float_pieces import Piece, abs_z, level_crossings, monotone_pieces, swap_levels
 
 CASES = [(2.0, 1.5, 1.0), (0.21, 0.05, 0.1), (1.36, 0.75, 0.35), (0.75, 0.85, 0.52), (1.11, 1.4, 0.13)]
 
@@ -53,7 +53,7 @@ def test_level_crossings_of_no_piece_is_empty():
 
 @pytest.mark.parametrize("p", [(1.36, 0.75, 0.35), (1.11, 1.4, 0.13)])
 def test_swap_levels_find_the_nodes(p):
-    # the nodes are computed algebraically (cuspidal.nodes); two pieces cross there
+    # the nodes are computed algebraically (cuspidal.features.nodes); two pieces cross there
     m = Manipulator(*p)
     zn = float(np.max(node_points(m).z))
     eps = 1e-3
@@ -88,7 +88,7 @@ def test_abs_z_is_non_negative_and_pieces_are_frozen():
 def test_precise_pieces_match_the_pieces_in_doubles_away_from_surfaces(p):
     """Away from the surfaces the pieces at 40 digits are those in doubles, and a
     crossing at 40 digits is the forward-kinematics point of the float one."""
-    from cuspidal.curve_pieces import PrecisePieces
+    from cuspidal.workspace.precise_sweep import PrecisePieces
 
     m = Manipulator(*p)
     fl, pr = monotone_pieces(m), PrecisePieces(m, 40).pieces
@@ -105,7 +105,7 @@ def test_precise_pieces_match_the_pieces_in_doubles_away_from_surfaces(p):
 
 
 def test_precise_node_levels_are_the_nodes():
-    from cuspidal.curve_pieces import PrecisePieces
+    from cuspidal.workspace.precise_sweep import PrecisePieces
 
     for p in [(1.3, 2.526746036543099, 0.5), (0.3, 0.5, 0.2), (2.0, 1.5, 1.0)]:
         m = Manipulator(*p)
@@ -119,8 +119,8 @@ def test_precise_node_levels_are_the_nodes():
 def test_certified_cusp_count_against_mpmath_next_to_disc_s():
     """Within rounding of disc_S (two cusps merge) the certified count is the
     80-digit mpmath count, where the float Sturm count may not be."""
-    from cuspidal import surfaces
-    from cuspidal.curve_pieces import certified_cusp_count
+    from cuspidal.singular import surfaces
+    from cuspidal.workspace.precise_sweep import certified_cusp_count
 
     from ._brute import mp_count_cusps
 

@@ -5,7 +5,7 @@ from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
 from cuspidal import Manipulator, count_cusps, cusp_points
-from cuspidal.cusps import cusp_sextic
+from cuspidal.features.sextic import cusp_sextic
 
 from ._brute import turns_of_critical_curves
 from ._grid import split_draws

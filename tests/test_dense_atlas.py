@@ -7,7 +7,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from cuspidal import Manipulator, cad, classify
-from cuspidal import dense_atlas as da
+from cuspidal.studies import dense_atlas as da
 
 
 def test_grid_midpoints_and_chunks():

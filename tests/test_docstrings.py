@@ -21,16 +21,18 @@ MODULES = sorted(m.name for m in pkgutil.walk_packages(cuspidal.__path__, "cuspi
 #: modules whose docstrings must carry worked examples (formerly tests/test_doctests.py,
 #: which ran the same doctests a second time)
 WITH_EXAMPLES = {
-    "cuspidal.numerics", "cuspidal.validation", "cuspidal.kinematics", "cuspidal.singularities",
-    "cuspidal.offset", "cuspidal.offset_ik", "cuspidal.offset_features", "cuspidal.cusps",
-    "cuspidal.ik", "cuspidal.nodes", "cuspidal.aspects", "cuspidal.regions", "cuspidal.classify",
+    "cuspidal.base.numerics", "cuspidal.base.validation", "cuspidal.model.kinematics",
+    "cuspidal.singular.singularities", "cuspidal.singular.offset", "cuspidal.model.offset_ik",
+    "cuspidal.features.offset_features", "cuspidal.features.cusps", "cuspidal.model.ik",
+    "cuspidal.features.nodes", "cuspidal.features.aspects", "cuspidal.workspace.regions",
+    "cuspidal.classification.classify",
     "cuspidal.criteria.closed_forms",
 }
 
 
 def test_modules_found():
     # the walk sees the whole package, sub-packages included
-    assert "cuspidal.kinematics" in MODULES and "cuspidal.cad.locate" in MODULES
+    assert "cuspidal.model.kinematics" in MODULES and "cuspidal.cad.locate" in MODULES
     assert WITH_EXAMPLES <= set(MODULES)
 
 

@@ -1,4 +1,4 @@
-"""Tests of cuspidal.examples: Table 4 recomputed and its committed CSV."""
+"""Tests of cuspidal.studies.examples: Table 4 recomputed and its committed CSV."""
 
 from __future__ import annotations
 
@@ -6,12 +6,14 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from cuspidal import Manipulator, classify, examples, ik, n_ik, paths
-from cuspidal.examples import (
+from cuspidal import Manipulator, classify, ik, n_ik
+from cuspidal.base import paths
+from cuspidal.studies import examples
+from cuspidal.studies.cellsweep import class_label
+from cuspidal.studies.examples import (
     EXAMPLES,
     TABLE4_COLUMNS,
     cell_label,
-    class_label,
     cli_command,
     example,
     format_table,
@@ -52,7 +54,7 @@ def test_printed_points_are_frozen_and_lazy():
             "    assert 'table4_points' not in str(f), f\n"
             "    return real(f, *a, **k)\n"
             "builtins.open = guard\n"
-            "import cuspidal.examples")
+            "import cuspidal.studies.examples")
     subprocess.run([sys.executable, "-c", code], check=True, timeout=120)
 
 
@@ -108,7 +110,7 @@ def test_format_table_and_cli():
 def test_half_unit_of_the_last_printed_digit():
     from fractions import Fraction
 
-    from cuspidal.examples import _half_unit
+    from cuspidal.studies.examples import _half_unit
 
     assert _half_unit("0.21") == Fraction(1, 200)
     assert _half_unit("1.4") == Fraction(1, 20)
@@ -117,7 +119,7 @@ def test_half_unit_of_the_last_printed_digit():
 
 @pytest.mark.parametrize("bad", ["-0.2", "abc", "0"])
 def test_box_cells_rejects_bad_decimals(bad):
-    from cuspidal.examples import box_cells
+    from cuspidal.studies.examples import box_cells
 
     with pytest.raises(ValueError, match="d4"):
         box_cells("0.75", bad, "0.52")
@@ -130,7 +132,7 @@ def test_rounding_box_of_e_against_a_grid_of_located_points():
     from fractions import Fraction
 
     from cuspidal import cad
-    from cuspidal.examples import rounding_box_cells
+    from cuspidal.studies.examples import rounding_box_cells
 
     box = rounding_box_cells("e")
     assert box.printed == ("0.75", "0.85", "0.52")
@@ -149,7 +151,7 @@ def test_rounding_box_of_e_against_a_grid_of_located_points():
 
 def test_a_box_inside_one_cell_reaches_only_it():
     from cuspidal import cad
-    from cuspidal.examples import box_cells
+    from cuspidal.studies.examples import box_cells
 
     c = next(c for c in cad.cells() if c.label == (3, 1, 6))
     # a box of width 0.0001 around a point well inside (3,1,6) (Table 4 (f))
@@ -166,7 +168,7 @@ def _stored_box_lines() -> list[str]:
 def test_rounding_boxes_csv_one_box_recomputed():
     """A seeded row of Table 4: its rows of the file are rounding_box_cells, recomputed,
     and read_rounding_boxes gives the same RoundingBox."""
-    from cuspidal import tables
+    from cuspidal.base import tables
 
     stored = examples.read_rounding_boxes()
     assert sorted(stored) == [p.label for p in printed_points()]
@@ -180,7 +182,7 @@ def test_rounding_boxes_csv_one_box_recomputed():
 def test_rounding_boxes_csv_witnesses_located():
     """Seeded stored witnesses lie in their box and, located exactly, in their cell."""
     from cuspidal import cad
-    from cuspidal.examples import read_rounding_boxes
+    from cuspidal.studies.examples import read_rounding_boxes
 
     boxes = read_rounding_boxes()
     pairs = [(b, cell) for b in boxes.values() for cell in b.cells]
@@ -198,8 +200,8 @@ def test_rounding_boxes_csv_witnesses_located():
 
 @pytest.mark.slow
 def test_committed_rounding_boxes_are_regenerated():
-    from cuspidal import tables
-    from cuspidal.examples import ROUNDING_BOX_COLUMNS, rounding_box_rows
+    from cuspidal.base import tables
+    from cuspidal.studies.examples import ROUNDING_BOX_COLUMNS, rounding_box_rows
 
     text = tables.csv_text(rounding_box_rows(), ROUNDING_BOX_COLUMNS)
     assert paths.data_file("rounding_boxes.csv").read_text(encoding="utf-8") == text

@@ -8,7 +8,7 @@ from numpy.testing import assert_allclose
 
 from cuspidal import Manipulator, cad, classify, cusp_points, node_points
 from cuspidal import explorer as ex
-from cuspidal.dense_atlas import load_surfaces, positive_real_roots
+from cuspidal.studies.dense_atlas import load_surfaces, positive_real_roots
 
 
 def _dist_to_polyline(p, poly):

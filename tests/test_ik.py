@@ -7,7 +7,8 @@ from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
 from cuspidal import Manipulator, ik, n_ik
-from cuspidal.ik import count_real_roots, lift_theta2, section_ik
+from cuspidal.model.ik import lift_theta2, section_ik
+from cuspidal.model.quartic_roots import count_real_roots
 
 from ._grid import split_draws
 
@@ -139,8 +140,8 @@ def test_section_ik_agrees_with_ik():
 
 # --- the offset r3 != 0 ------------------------------------------------------
 
-from cuspidal.ik import exact_n_ik  # noqa: E402
-from cuspidal.kinematics import mdh_transform  # noqa: E402
+from cuspidal.model.ik import exact_n_ik  # noqa: E402
+from cuspidal.model.kinematics import mdh_transform  # noqa: E402
 
 offsets = st.floats(-2.0, 2.0).filter(lambda v: abs(v) > 1e-3)
 
@@ -266,7 +267,7 @@ def test_near_the_singular_curves_ik_and_n_ik_agree_with_an_mpmath_count(delta, 
     the point falls outside the fold): ``ik`` and ``n_ik`` agree with each other
     and with an independent 60-digit count from the forward kinematics
     (``tests._brute.mp_count_ik``), and no near-coincident pair is merged."""
-    from cuspidal.singularities import f2_theta3
+    from cuspidal.singular.singularities import f2_theta3
 
     from ._brute import mp_count_ik
 

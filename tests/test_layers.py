@@ -17,23 +17,26 @@ ROOT = Path(__file__).resolve().parents[1]
 PKG = ROOT / "src" / "cuspidal"
 
 
-def _layers() -> dict[str, int]:
-    """``module -> layer number`` from the table of ARCHITECTURE.md."""
-    out: dict[str, int] = {}
-    layer = None
+def _layers() -> tuple[dict[str, int], set[tuple[str, str]]]:
+    """``package -> layer`` and the ``(package, module)`` pairs, from the table
+    of ARCHITECTURE.md (a row ``| 3 `cad/` | `roots`, ... |`` opens a layer)."""
+    layers: dict[str, int] = {}
+    listed: set[tuple[str, str]] = set()
+    package = None
     for line in (ROOT / "ARCHITECTURE.md").read_text(encoding="utf-8").splitlines():
         cols = [c.strip() for c in line.strip().strip("|").split("|")]
         is_rule = all(c and set(c) <= {"-", " ", ":"} for c in cols)
         if len(cols) < 3 or not line.lstrip().startswith("|") or is_rule:
             continue
-        head = re.match(r"(\d+)", cols[0])
+        head = re.match(r"(\d+)\s+`([a-z_]+)/`", cols[0])
         if head:
-            layer = int(head.group(1))
-        if layer is None:
+            package = head.group(2)
+            layers[package] = int(head.group(1))
+        if package is None:
             continue
-        for name in re.findall(r"`([a-z_]+)/?`", cols[1]):
-            out[name] = layer
-    return out
+        for name in re.findall(r"`([a-z_0-9]+)/?`", cols[1]):
+            listed.add((package, name))
+    return layers, listed
 
 
 def _module_name(path: Path) -> str:
@@ -51,7 +54,8 @@ def _modules() -> dict[str, Path]:
 
 
 def _top(name: str) -> str:
-    """The layered unit of a module: ``cad.roots`` belongs to ``cad``."""
+    """The layer of a module is its top-level subpackage: ``cad.roots`` and
+    ``studies.dense_atlas.grid`` belong to ``cad`` and ``studies``."""
     return name.split(".")[0]
 
 
@@ -88,19 +92,43 @@ def _imports(name: str, path: Path) -> list[tuple[str, int, bool]]:
     return found
 
 
-LAYERS = _layers()
+LAYERS, LISTED = _layers()
 MODULES = _modules()
+#: The subpackages whose ``__init__`` is the face of a subsystem (``cad.locate_cell``,
+#: ``plotting.save_figure``); every other package's ``__init__`` is a docstring only.
+FACADES = {"cad", "criteria", "plotting", "explorer", "studies.dense_atlas"}
 
 
 def test_architecture_lists_every_module():
-    missing = sorted({_top(m) for m in MODULES} - set(LAYERS))
-    assert not missing, f"modules missing from the table of ARCHITECTURE.md: {missing}"
+    """Every module sits in a subpackage of the table, listed under it; the
+    package root holds only ``__init__`` and ``__main__``."""
+    unlisted = sorted(
+        m
+        for m in MODULES
+        if m not in LAYERS
+        and not m.endswith("__main__")
+        and ("." not in m or tuple(m.split(".")[:2]) not in LISTED)
+    )
+    assert not unlisted, f"modules missing from the table of ARCHITECTURE.md: {unlisted}"
+    stale = sorted(f"{p}.{m}" for p, m in LISTED if f"{p}.{m}" not in MODULES)
+    assert not stale, f"the table of ARCHITECTURE.md lists missing modules: {stale}"
 
 
 def test_architecture_table_is_parsed():
     # the bottom and the top of the stack, so that a broken parser cannot pass
-    assert LAYERS["tolerances"] == 0
-    assert LAYERS["cli"] > LAYERS["classify"] > LAYERS["kinematics"]
+    assert LAYERS["base"] == 0
+    assert LAYERS["cli"] > LAYERS["classification"] > LAYERS["model"]
+    assert ("base", "tolerances") in LISTED and ("cad", "roots") in LISTED
+
+
+@pytest.mark.parametrize(
+    "package", sorted(p for p in MODULES if MODULES[p].name == "__init__.py" and p not in FACADES)
+)
+def test_package_init_is_a_docstring(package):
+    tree = ast.parse(MODULES[package].read_text(encoding="utf-8"))
+    assert ast.get_docstring(tree), f"{package}/__init__.py has no docstring"
+    code = [n for n in tree.body[1:]]
+    assert not code, f"{package}/__init__.py holds code (line {code[0].lineno}): a shim"
 
 
 @pytest.mark.parametrize("name", sorted(MODULES))

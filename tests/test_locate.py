@@ -10,7 +10,7 @@ import pytest
 
 from cuspidal import cad
 from cuspidal.cad import locate_many
-from cuspidal.cell_samples import draw_samples
+from cuspidal.studies.cell_samples import draw_samples
 
 OFFSETS = (1e-12, 1e-6, 1e-3)
 

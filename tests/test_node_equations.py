@@ -7,9 +7,13 @@ import numpy as np
 from numpy.testing import assert_allclose
 
 from cuspidal import Manipulator
-from cuspidal.kinematics import quartic_coefficients
-from cuspidal.node_equations import double_root_pair, node_equation, node_spheres
-from cuspidal.tolerances import NODE_EQUATION_TOL, NODE_TOL
+from cuspidal.base.tolerances import NODE_EQUATION_TOL, NODE_TOL
+from cuspidal.features.node_equations import (
+    double_root_pair,
+    node_equation,
+    node_spheres,
+)
+from cuspidal.model.kinematics import quartic_coefficients
 
 
 def _draws(n=40, seed=11):

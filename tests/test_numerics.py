@@ -1,4 +1,4 @@
-"""Tests of cuspidal.numerics: wrap, batched roots, Sturm chains, Newton, union-find."""
+"""Tests of cuspidal.base.numerics: wrap, batched roots, Sturm chains, Newton, union-find."""
 from __future__ import annotations
 
 import numpy as np
@@ -6,7 +6,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
-from cuspidal.numerics import (
+from cuspidal.base.numerics import (
     TWO_PI,
     UnionFind,
     batch_roots,

@@ -1,7 +1,7 @@
 """The reduced model of an offset r3 != 0: folds, singular arcs, their images.
 
 Each property is checked against an independent route: det J of
-:mod:`cuspidal.kinematics` (not the formula ``g`` of the module), the forward
+:mod:`cuspidal.model.kinematics` (not the formula ``g`` of the module), the forward
 kinematics, a brute-force scan of the sign of det J on a grid of the torus,
 numpy's roots of the fold polynomial, and the symmetries ``r3 -> -r3``,
 ``z -> -z``.
@@ -15,8 +15,10 @@ from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
 from cuspidal import Manipulator
-from cuspidal import offset as o
-from cuspidal.singularities import count_jumps
+from cuspidal.model import offset_chart
+from cuspidal.singular import offset as o
+from cuspidal.singular import offset_arcs
+from cuspidal.singular.singularities import count_jumps
 
 EXAMPLES = [
     Manipulator(2, 1.5, 1, r3=0.3),          # paper Figure 1, offset
@@ -39,7 +41,7 @@ def _section(m, th2, th3):
 
 @pytest.mark.parametrize("m", EXAMPLES, ids=repr)
 def test_det_jacobian_vanishes_on_the_arcs_and_fk_gives_the_image(m):
-    for arc in o.singular_arcs(m):
+    for arc in offset_arcs.singular_arcs(m):
         s = np.linspace(0.0, 1.0, 301)
         rho, z, t2, t3 = o.arc_point(m, arc.theta3_at(s))
         assert np.all(z <= 0.0)
@@ -57,9 +59,9 @@ def test_det_jacobian_vanishes_on_the_arcs_and_fk_gives_the_image(m):
 def test_arcs_against_a_sign_scan_of_det_jacobian(d3, d4, r2, r3, neg):
     """Rows theta3 = const: the sign changes of det J in theta2 are 2 per arc above theta3."""
     m = Manipulator(d3, d4, r2, r3=-r3 if neg else r3)
-    arcs = o.singular_arcs(m)
+    arcs = offset_arcs.singular_arcs(m)
     th2 = np.linspace(-np.pi, np.pi, 4001)
-    f = o.folds(m)
+    f = offset_arcs.folds(m)
     for th3 in np.linspace(-np.pi, np.pi, 61, endpoint=False) + 0.0123:
         if len(f.theta3) and np.min(np.abs(np.angle(np.exp(1j * (f.theta3 - th3))))) < 1e-3:
             continue  # too near a fold for the grid
@@ -72,7 +74,7 @@ def test_arcs_against_a_sign_scan_of_det_jacobian(d3, d4, r2, r3, neg):
 @pytest.mark.parametrize("m", EXAMPLES, ids=repr)
 def test_torus_polylines_against_a_sign_scan_along_theta3(m):
     """Columns theta2 = const: sign changes of det J = crossings of the polylines."""
-    curves = [o.arc_polyline(m, a, 2001) for a in o.singular_arcs(m)]
+    curves = [o.arc_polyline(m, a, 2001) for a in offset_arcs.singular_arcs(m)]
     th3 = np.linspace(-np.pi, np.pi, 8001)
     for th2 in np.linspace(-np.pi, np.pi, 37, endpoint=False) + 0.0071:
         sgn = np.sign(m.det_jacobian(th2, th3))
@@ -87,19 +89,19 @@ def test_torus_polylines_against_a_sign_scan_along_theta3(m):
 
 @pytest.mark.parametrize("m", EXAMPLES, ids=repr)
 def test_folds_against_numpy_roots_and_g(m):
-    f = o.folds(m)
-    r = np.roots(o.fold_coefficients(m))
+    f = offset_arcs.folds(m)
+    r = np.roots(offset_arcs.fold_coefficients(m))
     real = np.sort(2 * np.arctan(r[np.abs(r.imag) < 1e-7].real))
     assert_allclose(np.sort(f.theta3), real, atol=1e-7)
     # at a fold |g| = 1, with the sign reported
-    assert_allclose(o.singular_cos_psi(m, f.theta3), f.g, atol=1e-9)
+    assert_allclose(offset_chart.singular_cos_psi(m, f.theta3), f.g, atol=1e-9)
     # the leading coefficient -r2^2 ((d3 - d4)^2 + r3^2)
-    assert_allclose(o.fold_coefficients(m)[0], -m.r2**2 * ((m.d3 - m.d4) ** 2 + m.r3**2))
+    assert_allclose(offset_arcs.fold_coefficients(m)[0], -m.r2**2 * ((m.d3 - m.d4) ** 2 + m.r3**2))
 
 
 @pytest.mark.parametrize("m", EXAMPLES, ids=repr)
 def test_homotopy_of_arcs_from_their_polylines(m):
-    for arc in o.singular_arcs(m):
+    for arc in offset_arcs.singular_arcs(m):
         poly = o.arc_polyline(m, arc, 801)
         closure = poly[-1] - poly[0]
         assert_allclose(closure, [2 * np.pi * arc.jumps[0] * np.sign(closure[0] or 1), 0.0],
@@ -112,7 +114,7 @@ def test_homotopy_of_arcs_from_their_polylines(m):
 @given(lengths, lengths, lengths, offsets)
 def test_r3_sign_symmetry_gives_the_same_critical_curves(d3, d4, r2, r3):
     mp, mn = Manipulator(d3, d4, r2, r3=r3), Manipulator(d3, d4, r2, r3=-r3)
-    ap, an = o.singular_arcs(mp), o.singular_arcs(mn)
+    ap, an = offset_arcs.singular_arcs(mp), offset_arcs.singular_arcs(mn)
     assert [(a.lo, a.hi, a.g_lo, a.g_hi) for a in ap] == [(a.lo, a.hi, a.g_lo, a.g_hi) for a in an]
     for a, b in zip(ap, an):
         s = np.linspace(0, 1, 101)
@@ -129,9 +131,9 @@ def test_r3_sign_symmetry_gives_the_same_critical_curves(d3, d4, r2, r3):
 @pytest.mark.parametrize("m", EXAMPLES, ids=repr)
 def test_z_mirror_of_the_arcs(m):
     """psi -> -psi (theta2 -> 2 phi - theta2): singular again, z -> -z, same rho."""
-    for arc in o.singular_arcs(m):
+    for arc in offset_arcs.singular_arcs(m):
         _, _, t2, t3 = o.arc_point(m, arc.theta3_at(np.linspace(0, 1, 101)))
-        t2m = 2 * o.arm_angle(m, t3) - t2
+        t2m = 2 * offset_chart.arm_angle(m, t3) - t2
         assert np.max(np.abs(m.det_jacobian(t2m, t3))) < 1e-11
         r, z = _section(m, t2, t3)
         rm, zm = _section(m, t2m, t3)
@@ -144,7 +146,7 @@ def test_z_mirror_of_the_arcs(m):
 
 def test_rho_does_not_depend_on_r3_and_z2_shifts_by_r3_squared():
     a, b = Manipulator(2, 1.5, 1, r3=0.3), Manipulator(2, 1.5, 1, r3=0.7)
-    arc = o.singular_arcs(a)[0]
+    arc = offset_arcs.singular_arcs(a)[0]
     th3 = arc.theta3_at(np.linspace(0.05, 0.95, 50))
     ra, za, *_ = o.arc_point(a, th3)
     rb, zb, *_ = o.arc_point(b, th3)  # these theta3 lie on b's arcs too (the arcs grow)
@@ -154,7 +156,7 @@ def test_rho_does_not_depend_on_r3_and_z2_shifts_by_r3_squared():
 
 def test_small_r3_critical_curves_approach_the_paper_ones():
     """d4 < d3 (no F1 line): r3 -> 0 gives back the F2 images."""
-    from cuspidal.singularities import critical_curves
+    from cuspidal.singular.singularities import critical_curves
 
     m0 = Manipulator(2, 1.5, 1)
     m = Manipulator(2, 1.5, 1, r3=1e-5)
@@ -168,7 +170,7 @@ def test_small_r3_critical_curves_approach_the_paper_ones():
 
 @pytest.mark.parametrize("m", EXAMPLES, ids=repr)
 def test_z_is_monotone_between_breakpoints(m):
-    for arc, bp in zip(o.singular_arcs(m), o.arc_breakpoints(m)):
+    for arc, bp in zip(offset_arcs.singular_arcs(m), o.arc_breakpoints(m)):
         assert bp[0] == arc.lo and bp[-1] == arc.hi
         for lo, hi in zip(bp[:-1], bp[1:]):
             th3 = np.linspace(lo, hi, 2001)[1:-1]
@@ -180,7 +182,7 @@ def test_z_is_monotone_between_breakpoints(m):
 def test_breakpoints_include_a_direct_search_for_turns_of_z():
     """Independent route: the local extrema of |z| on a fine sampling are breakpoints."""
     for m in EXAMPLES:
-        for arc, bp in zip(o.singular_arcs(m), o.arc_breakpoints(m)):
+        for arc, bp in zip(offset_arcs.singular_arcs(m), o.arc_breakpoints(m)):
             th3 = np.linspace(arc.lo, arc.hi, 20001)
             z = -o.arc_point(m, th3)[1]
             i = np.where((z[1:-1] - z[:-2]) * (z[2:] - z[1:-1]) < 0)[0] + 1
@@ -190,7 +192,7 @@ def test_breakpoints_include_a_direct_search_for_turns_of_z():
 
 def test_singular_line_of_the_degenerate_family_and_its_crossings():
     m = Manipulator(3, 5, 4, r3=1.0)  # d4^2 = d3^2 + r2^2
-    line = o.singular_line(m)
+    line = offset_arcs.singular_line(m)
     assert len(line) == 1
     t2 = np.linspace(-np.pi, np.pi, 50)
     assert np.max(np.abs(m.det_jacobian(t2, line[0]))) < 1e-12
@@ -201,7 +203,7 @@ def test_singular_line_of_the_degenerate_family_and_its_crossings():
         gx = (m.det_jacobian(t2c + h, t3c) - m.det_jacobian(t2c - h, t3c)) / (2 * h)
         gy = (m.det_jacobian(t2c, t3c + h) - m.det_jacobian(t2c, t3c - h)) / (2 * h)
         assert abs(m.det_jacobian(t2c, t3c)) < 1e-12 and math.hypot(gx, gy) < 1e-6
-    assert len(o.singular_line(Manipulator(3, 5, 4.1, r3=1.0))) == 0
+    assert len(offset_arcs.singular_line(Manipulator(3, 5, 4.1, r3=1.0))) == 0
 
 
 def test_generic_examples_have_no_crossing():
@@ -212,20 +214,20 @@ def test_generic_examples_have_no_crossing():
 def test_a_tangent_fold_is_a_crossing_point():
     """Tune r3 where two folds merge (a double root of P8): det J and its gradient vanish."""
     d3, d4, r2 = 0.75, 0.85, 0.52
-    n = lambda r3: len(o.folds(Manipulator(d3, d4, r2, r3=r3)).theta3)  # noqa: E731
+    n = lambda r3: len(offset_arcs.folds(Manipulator(d3, d4, r2, r3=r3)).theta3)  # noqa: E731
     lo, hi = 0.05, 0.3  # six folds at 0.05, four at 0.3 (see the examples)
     assert n(lo) == 6 and n(hi) == 4
     for _ in range(60):
         mid = 0.5 * (lo + hi)
         lo, hi = (mid, hi) if n(mid) == 6 else (lo, mid)
     m = Manipulator(d3, d4, r2, r3=lo)
-    f = o.folds(m)
+    f = offset_arcs.folds(m)
     gaps = np.diff(np.sort(f.theta3))
     assert gaps.min() < 1e-5  # two folds about to merge
     i = int(np.argmin(gaps))
     t3 = 0.5 * (np.sort(f.theta3)[i] + np.sort(f.theta3)[i + 1])
     g = f.g[np.argsort(f.theta3)][i]
-    t2 = float(o.theta2_from_psi(m, 0.0 if g > 0 else np.pi, t3))
+    t2 = float(offset_chart.theta2_from_psi(m, 0.0 if g > 0 else np.pi, t3))
     h = 1e-5
     gx = (m.det_jacobian(t2 + h, t3) - m.det_jacobian(t2 - h, t3)) / (2 * h)
     gy = (m.det_jacobian(t2, t3 + h) - m.det_jacobian(t2, t3 - h)) / (2 * h)
@@ -234,33 +236,33 @@ def test_a_tangent_fold_is_a_crossing_point():
 
 def test_validation():
     with pytest.raises(ValueError, match="r3 != 0"):
-        o.singular_arcs(Manipulator(2, 1.5, 1))
+        offset_arcs.singular_arcs(Manipulator(2, 1.5, 1))
     with pytest.raises(TypeError, match="Manipulator"):
-        o.folds((2, 1.5, 1, 0.3))
+        offset_arcs.folds((2, 1.5, 1, 0.3))
     m = EXAMPLES[0]
     with pytest.raises(ValueError, match="theta3"):
         o.arc_point(m, [0.0, float("nan")])
     with pytest.raises(TypeError, match="theta3"):
         o.arc_point(m, "0.1")
     with pytest.raises(TypeError, match="theta2"):
-        o.psi_from_theta2(m, True, 0.0)
+        offset_chart.psi_from_theta2(m, True, 0.0)
     with pytest.raises(ValueError, match=r"\|r3\| <= 100000"):
-        o.singular_arcs(Manipulator(1, 1, 1, r3=-1e300))
+        offset_arcs.singular_arcs(Manipulator(1, 1, 1, r3=-1e300))
     with pytest.raises(ValueError, match=r"1e-05 <= \|r3\|"):
-        o.singular_arcs(Manipulator(1, 1, 1, r3=1e-300))
+        offset_arcs.singular_arcs(Manipulator(1, 1, 1, r3=1e-300))
 
 
 def test_extreme_but_supported_parameters():
     """Sizes 1e-5 .. 1e5: the arcs are still singular; the IK round trip holds for
     ratios of the lengths up to 1e3 (beyond, the quartic is ill-conditioned, also
     at r3 = 0)."""
-    from cuspidal.ik import ik
+    from cuspidal.model.ik import ik
 
     for p in [(1e-5, 1e-5, 1e-5), (1e5, 1e5, 1e5), (1e-5, 1e5, 1.0), (1e5, 1e-5, 1.0), (0.75, 0.85, 0.52)]:
         for r3 in (1e-5, 1.0, -1e-5, 1e5):
             m = Manipulator(*p, r3=r3)
             scale = m.d4 * (m.d3 + m.d4 + 1) * (m.d3 + m.r2 + abs(m.r3) + 1)
-            for arc in o.singular_arcs(m):
+            for arc in offset_arcs.singular_arcs(m):
                 _, _, t2, t3 = o.arc_point(m, arc.theta3_at(np.linspace(0, 1, 101)))
                 assert np.max(np.abs(m.det_jacobian(t2, t3))) <= 1e-12 * scale
     rng = np.random.default_rng(7)
@@ -277,13 +279,13 @@ def test_chart_change_round_trip():
     m = Manipulator(0.4, 1.7, 0.9, r3=-0.6)
     rng = np.random.default_rng(5)
     t2, t3 = rng.uniform(-np.pi, np.pi, (2, 200))
-    psi = o.psi_from_theta2(m, t2, t3)
-    assert_allclose(np.angle(np.exp(1j * (o.theta2_from_psi(m, psi, t3) - t2))), 0.0, atol=1e-12)
+    psi = offset_chart.psi_from_theta2(m, t2, t3)
+    assert_allclose(np.angle(np.exp(1j * (offset_chart.theta2_from_psi(m, psi, t3) - t2))), 0.0, atol=1e-12)
     # the reduced model: rho^2 = (1 + W cos psi)^2 + B^2, z = -W sin psi
-    W = o.arm_length(m, t3)
+    W = offset_chart.arm_length(m, t3)
     r, z = _section(m, t2, t3)
     B = m.r2 + m.d4 * np.sin(t3)
     assert_allclose(r**2, (1 + W * np.cos(psi)) ** 2 + B**2, atol=1e-12)
     assert_allclose(z, -W * np.sin(psi), atol=1e-12)
-    phi = o.arm_angle(m, t3)
+    phi = offset_chart.arm_angle(m, t3)
     assert np.all((phi < 0) & (phi > -np.pi))  # r3 < 0: no winding

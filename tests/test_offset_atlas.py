@@ -1,11 +1,16 @@
-"""Tests of cuspidal.offset_atlas: cusp thresholds in r3, cusp maps, cell breaks."""
+"""Tests of cuspidal.studies.offset_atlas: cusp thresholds in r3, cusp maps, cell breaks."""
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
 from cuspidal import Manipulator, count_cusps, cusp_points
-from cuspidal.offset_atlas import cell_breaks, count_from_thresholds, cusp_maps, cusp_thresholds
+from cuspidal.studies.offset_atlas import (
+    cell_breaks,
+    count_from_thresholds,
+    cusp_maps,
+    cusp_thresholds,
+)
 
 
 def test_thresholds_give_count_cusps_for_every_r3():
@@ -71,7 +76,7 @@ def test_cell_breaks():
 
 def test_type_rows_match_classify():
     from cuspidal import classify
-    from cuspidal.offset_atlas import TYPE_COLUMNS, type_rows
+    from cuspidal.studies.offset_atlas import TYPE_COLUMNS, type_rows
 
     rows = type_rows("r2-0.5", 0.3, 2)
     assert len(rows) == 4
@@ -88,8 +93,8 @@ def test_committed_types_file():
     """data/offset_atlas_types.csv: the cusp counts are count_cusps', and the
     translation's consequences hold at every grid point: the numbers of cusps
     and of solutions never decrease with |r3|."""
-    from cuspidal import atlas
-    from cuspidal.offset_atlas import read_types
+    from cuspidal.studies import atlas
+    from cuspidal.studies.offset_atlas import read_types
 
     types = read_types()
     offs = sorted({off for _, off in types})

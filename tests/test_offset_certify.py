@@ -4,14 +4,18 @@ import pytest
 from numpy.testing import assert_allclose
 
 from cuspidal import Manipulator
-from cuspidal.certify import (
+from cuspidal.motion.certify import (
     certify_nonsingular,
     det_hessian_bound,
     det_jacobian_gradient,
     det_lipschitz_bound,
     segments_zero_free,
 )
-from cuspidal.offset_certify import offset_det_gradient, offset_hessian_bound, offset_lipschitz_bound
+from cuspidal.motion.offset_certify import (
+    offset_det_gradient,
+    offset_hessian_bound,
+    offset_lipschitz_bound,
+)
 
 
 def _manipulators(seed=3, n=8):
@@ -80,7 +84,7 @@ def test_posture_change_with_r3(r3):
     the path's ends are two distinct IK solutions of one point, and det J keeps
     its sign (certified)."""
     from cuspidal import cusp_points
-    from cuspidal.posture import posture_change_path
+    from cuspidal.motion.posture import posture_change_path
 
     m = Manipulator(2.0, 1.5, 1.0, r3=r3)
     cp = cusp_points(m)

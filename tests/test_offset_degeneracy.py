@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from cuspidal import Manipulator, classify, count_cusps, node_points
-from cuspidal.offset_degeneracy import (
+from cuspidal.workspace.offset_degeneracy import (
     CUSPS_MERGE,
     FOLD_MERGE,
     LINE_FAMILY,

@@ -5,8 +5,8 @@ import pytest
 from numpy.testing import assert_allclose
 
 from cuspidal import Manipulator
-from cuspidal.curve_pieces import abs_z, breakpoints, level_crossings, monotone_pieces, swap_levels
-from cuspidal.offset_pieces import (
+from cuspidal.workspace.float_pieces import abs_z, breakpoints, level_crossings, monotone_pieces, swap_levels
+from cuspidal.workspace.offset_pieces import (
     arcs,
     fold_function,
     fold_gap,
@@ -91,7 +91,7 @@ def test_fold_gap_is_small_only_near_a_fold_merge():
 
 def test_section_height_is_the_z_of_section_point():
     """The height alone (the bisections' predicate) against section_point, to the bit."""
-    from cuspidal.offset_pieces import section_height
+    from cuspidal.workspace.offset_pieces import section_height
 
     th = np.linspace(-np.pi, np.pi, 2001)
     for m in (Manipulator(2, 1.5, 1, r3=0.3), Manipulator(0.21, 0.25, 0.19, r3=-1.0)):

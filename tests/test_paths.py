@@ -2,7 +2,7 @@ from pathlib import Path
 
 import pytest
 
-from cuspidal import paths
+from cuspidal.base import paths
 
 
 def test_root_holds_project(repo_root):

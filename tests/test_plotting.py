@@ -13,8 +13,15 @@ from hypothesis import given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 from numpy.testing import assert_allclose  # noqa: E402
 
-from cuspidal import Manipulator, aspects, critical_curves, cusp_points, n_ik, workspace_regions  # noqa: E402
-from cuspidal.plotting import (  # noqa: E402
+from cuspidal import (
+    Manipulator,
+    aspects,
+    critical_curves,
+    cusp_points,
+    n_ik,
+    workspace_regions,
+)  # noqa: E402
+from cuspidal.plotting import (
     ASPECT_LABEL_GID,
     REGION_LABEL_GID,
     aspect_grid,
@@ -207,7 +214,7 @@ def test_region_extent_stays_in_the_region():
 
 
 def test_architecture_frames_follow_the_dh_convention():
-    from cuspidal.kinematics import fk
+    from cuspidal.model.kinematics import fk
     from cuspidal.plotting import link_frames, plot_architecture
 
     m = Manipulator(2.0, 1.5, 1.0)

@@ -1,5 +1,5 @@
-"""Tests of cuspidal.posture (posture changes without singularity), with the
-certificates of cuspidal.certify and the aspect labels of cuspidal.aspects."""
+"""Tests of cuspidal.motion.posture (posture changes without singularity), with the
+certificates of cuspidal.motion.certify and the aspect labels of cuspidal.aspects."""
 from __future__ import annotations
 
 import numpy as np
@@ -8,18 +8,19 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
-from cuspidal import Manipulator, aspects, count_cusps, cusp_points, ik, posture
-from cuspidal.aspects import aspect_index, solutions_per_aspect
-from cuspidal.certify import (
+from cuspidal import Manipulator, aspects, count_cusps, cusp_points, ik
+from cuspidal.base.numerics import wrap
+from cuspidal.features.aspects import aspect_index, solutions_per_aspect
+from cuspidal.model.ik import section_ik
+from cuspidal.motion.certify import (
     certify_nonsingular,
     det_hessian_bound,
     det_jacobian_gradient,
     det_lipschitz_bound,
 )
-from cuspidal.ik import section_ik
-from cuspidal.numerics import wrap
-from cuspidal.posture import cusp_circle, lift_section_path, posture_change_path
-from cuspidal.singularities import f2_theta3
+from cuspidal.motion.lift import lift_section_path
+from cuspidal.motion.posture import cusp_circle, posture_change_path
+from cuspidal.singular.singularities import f2_theta3
 
 FIG1 = Manipulator(2.0, 1.5, 1.0)  # paper, Figure 1
 TABLE4A = Manipulator(0.21, 0.05, 0.1)  # paper, Table 4 (a): binary, non-cuspidal
@@ -264,16 +265,6 @@ def test_non_cuspidal_generic_has_one_solution_per_aspect(d3, d4, r2):
     rng = np.random.default_rng(5)
     pts = m.fk(rng.uniform(-np.pi, np.pi, (200, 3)))
     assert solutions_per_aspect(m, pts).max() <= 1
-
-
-def test_posture_reexports_the_names_the_book_uses():
-    """The book reaches these as cuspidal.posture.<name>: they are the very
-    functions of their new modules."""
-    assert posture.aspect_index is aspect_index
-    assert posture.solutions_per_aspect is solutions_per_aspect
-    assert posture.det_jacobian_gradient is det_jacobian_gradient
-    assert posture.certify_nonsingular is certify_nonsingular
-    assert posture.section_ik is section_ik
 
 
 def test_certify_validates():

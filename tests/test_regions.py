@@ -3,7 +3,8 @@ import pytest
 from numpy.testing import assert_allclose
 
 from cuspidal import Manipulator, ik, n_ik, workspace_regions
-from cuspidal.regions import Region, Regions
+from cuspidal.workspace.region_sweep import Region
+from cuspidal.workspace.regions import Regions
 
 from ._brute import preimage_count
 
@@ -80,8 +81,8 @@ def test_regions_validate_and_report():
 
 
 # --- the offset r3 != 0 -------------------------------------------------------------
-from cuspidal.curve_pieces import monotone_pieces  # noqa: E402
-from cuspidal.offset_pieces import crossing_points, section_point  # noqa: E402
+from cuspidal.workspace.float_pieces import monotone_pieces  # noqa: E402
+from cuspidal.workspace.offset_pieces import crossing_points, section_point  # noqa: E402
 
 from ._brute import torus_image  # noqa: E402
 
@@ -163,7 +164,7 @@ def test_offset_counts_above_r3_are_the_paper_counts_shifted(key):
 
 def test_offset_pieces_are_monotone_and_on_the_singular_set():
     """|z| monotone along every piece (dense sampling); the piece points are singular."""
-    from cuspidal.offset import arm_angle
+    from cuspidal.model.offset_chart import arm_angle
 
     rng = np.random.default_rng(8)
     for _ in range(6):
@@ -244,14 +245,14 @@ def test_offset_region_next_to_the_axis():
 # the two sweep failures of data/offset_atlas_types.csv (slice d3-1.36, r3 = 1): a
 # short piece steep in theta3 (near a fold with small D) read rho at the middle of
 # its theta3 bracket, 1e-13 off, so its crossing with another piece came out 7e-13
-# from the node level of cuspidal.nodes; the sweep got a spurious thin slab
+# from the node level of cuspidal.features.nodes; the sweep got a spurious thin slab
 # between the two and could not order the pieces in it.
 SWEEP_FAILED_R3 = [(1.36, 1.3125, 0.025), (1.36, 1.4375, 0.125)]
 
 
 @pytest.mark.parametrize("params", SWEEP_FAILED_R3)
 def test_offset_crossings_agree_with_the_closed_form_nodes(params):
-    from cuspidal.nodes import node_points
+    from cuspidal.features.nodes import node_points
 
     m = Manipulator(*params, r3=1.0)
     nz = np.unique(np.abs(node_points(m).z))

@@ -1,10 +1,11 @@
-"""Tests of cuspidal.report: the book's tables, printed beside computed."""
+"""Tests of cuspidal.studies.report: the book's tables, printed beside computed."""
 from __future__ import annotations
 
 import pytest
 
-from cuspidal import comparison, paths, report, tables
-from cuspidal.examples import printed_table4
+from cuspidal.base import paths, tables
+from cuspidal.studies import comparison, report
+from cuspidal.studies.examples import printed_table4
 
 
 def _comparison():

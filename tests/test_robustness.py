@@ -11,9 +11,9 @@ import numpy as np
 import pytest
 
 from cuspidal import Manipulator, classify, count_cusps, workspace_regions
+from cuspidal.base.tolerances import SUPPORTED_MAX, SUPPORTED_MIN
 from cuspidal.cad import locate_cell
-from cuspidal.classify import UnresolvedError
-from cuspidal.tolerances import SUPPORTED_MAX, SUPPORTED_MIN
+from cuspidal.classification.result import UnresolvedError
 
 from ._brute import mp_count_cusps
 
@@ -150,8 +150,8 @@ def test_count_cusps_memory_million_entries():
 
 # --- degenerate manipulators: every surface named, both sides given (priority 4) --------
 
-from cuspidal import surfaces  # noqa: E402
-from cuspidal.classify import side_points  # noqa: E402
+from cuspidal.classification.degeneracy import side_points  # noqa: E402
+from cuspidal.singular import surfaces  # noqa: E402
 
 DEG = [s for s in surfaces.CATALOGUE if s.role in surfaces.DEGENERACY_ROLES]
 
@@ -222,7 +222,7 @@ def test_degenerate_json_round_trip():
 
 def test_exact_n_ik_agrees_with_the_mesh_count():
     """exact_n_ik against the forward-kinematics mesh count of tests._brute."""
-    from cuspidal.ik import exact_n_ik
+    from cuspidal.model.ik import exact_n_ik
 
     from ._brute import preimage_count
 
@@ -234,7 +234,7 @@ def test_exact_n_ik_agrees_with_the_mesh_count():
 def test_float_count_error_near_a_critical_curve_is_recounted_exactly():
     """Manipulator(2, 2.8284371247461904, 1), 5.8e-6 from cusp_on_z0_minus, was
     unresolved: n_ik counts 4 at (3.16229, 5e-9) where there are 2 solutions."""
-    from cuspidal.ik import exact_n_ik, n_ik
+    from cuspidal.model.ik import exact_n_ik, n_ik
 
     m = Manipulator(2, 2.8284371247461904, 1)
     rho, z = 3.16229108, 5.11751e-09

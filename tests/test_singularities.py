@@ -11,7 +11,7 @@ from cuspidal import (
     is_generic,
     singular_curves,
 )
-from cuspidal.singularities import count_jumps
+from cuspidal.singular.singularities import count_jumps
 
 
 def test_singular_curves_are_singular():
@@ -101,8 +101,8 @@ def test_no_f1_lines_below_d3(d4):
 
 # --- the offset r3 != 0 ------------------------------------------------------
 
-from cuspidal import offset  # noqa: E402
-from cuspidal.singularities import (  # noqa: E402
+from cuspidal.singular import offset_arcs  # noqa: E402
+from cuspidal.singular.singularities import (  # noqa: E402
     arc_point,
     f1_theta3,
     f2_cos_theta2,
@@ -195,4 +195,4 @@ def test_non_generic_offset_manipulator():
     assert len(critical_curves(m)) == len(curves)
     # r3 = 0.05: the line is apart from the arcs
     assert is_generic(Manipulator(3, 5, 4, r3=0.05))
-    assert len(offset.singular_line(Manipulator(3, 5, 4, r3=0.05))) == 1
+    assert len(offset_arcs.singular_line(Manipulator(3, 5, 4, r3=0.05))) == 1

@@ -32,12 +32,16 @@ from functools import lru_cache
 import pytest
 import sympy as sp
 
-from cuspidal import cad, cellsweep, classify, paths, surfaces, symbolic, tables
+from cuspidal import cad, classify
+from cuspidal.base import paths, tables
 from cuspidal.cad.flintpoly import to_flint, univariate
 from cuspidal.cad.projection import project
 from cuspidal.cad.roots import positive_roots, samples, stack
-from cuspidal.kinematics import Manipulator
-from cuspidal.symbolic import SYM
+from cuspidal.model import symbolic_family
+from cuspidal.model.kinematics import Manipulator
+from cuspidal.model.symbolic_family import SYM
+from cuspidal.singular import surfaces
+from cuspidal.studies import cellsweep
 
 SURFACE = "d4_eq_d3"
 NODES = "nodes_on_z0"
@@ -96,7 +100,7 @@ def test_sweep_mixed_cells_are_listed():
 
 
 def test_node_surface_is_where_the_nodes_reach_z0():
-    P, co = symbolic.quartic()
+    P, co = symbolic_family.quartic()
     a, b, d, e = (co[k] for k in "abde")
     S = SYM
     sphere = (S.R - S.d4**2) ** 2 - ((S.d3 - 1) ** 2 + S.r2**2) * ((S.d3 + 1) ** 2 + S.r2**2)

@@ -3,7 +3,7 @@ import json
 
 import pytest
 
-from cuspidal import status
+from cuspidal.studies import status
 
 
 def _write_csv(path, rows):

@@ -1,4 +1,4 @@
-"""Tests of cuspidal.surfaces: the one catalogue of separating surfaces."""
+"""Tests of cuspidal.singular.surfaces: the one catalogue of separating surfaces."""
 from __future__ import annotations
 
 import csv
@@ -14,11 +14,14 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose, assert_array_equal
 
-from cuspidal import Manipulator, cad, classify, paths, surfaces, symbolic
-from cuspidal.surfaces import CATALOGUE, surface
+from cuspidal import Manipulator, cad, classify
+from cuspidal.base import paths
+from cuspidal.model import symbolic_family
+from cuspidal.singular import surfaces
+from cuspidal.singular.surfaces import CATALOGUE, surface
 
-D3, D4, R2 = symbolic.SYM.d3, symbolic.SYM.d4, symbolic.SYM.r2
-classify_mod = importlib.import_module("cuspidal.classify")
+D3, D4, R2 = symbolic_family.SYM.d3, symbolic_family.SYM.d4, symbolic_family.SYM.r2
+classify_mod = importlib.import_module("cuspidal.classification.degeneracy")
 
 #: The tangency of the singular lines d3 + d4 cos theta3 = 0 with the curves
 #: F2 at theta2 = pi (-) and 0 (+), written by hand (chapter 4 of the book).
@@ -205,7 +208,7 @@ def test_committed_degenerate_columns_agree_with_the_catalogue():
             assert r["degenerate"] in ({expected} if on else {"", "tangency of singular curves"}), r
 
 
-@pytest.mark.parametrize("name", ["cuspidal.surfaces"])
+@pytest.mark.parametrize("name", ["cuspidal.singular.surfaces"])
 def test_docstring_examples(name):
     res = doctest.testmod(importlib.import_module(name), optionflags=doctest.NORMALIZE_WHITESPACE)
     assert res.attempted > 0 and res.failed == 0

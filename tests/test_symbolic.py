@@ -1,4 +1,4 @@
-"""Tests of cuspidal.symbolic: the derivations of Section 3 of the paper."""
+"""Tests of cuspidal.model.symbolic_family and symbolic_offset: the derivations of Section 3 of the paper."""
 from __future__ import annotations
 
 import json
@@ -8,9 +8,10 @@ import pytest
 import sympy as sp
 from numpy.testing import assert_allclose
 
-from cuspidal import kinematics, paths, symbolic
-from cuspidal.cusps import cusp_sextic as cusp_sextic_numeric
-from cuspidal.symbolic import SYM
+from cuspidal.base import paths
+from cuspidal.features.sextic import cusp_sextic as cusp_sextic_numeric
+from cuspidal.model import kinematics, symbolic_family, symbolic_offset
+from cuspidal.model.symbolic_family import SYM
 
 S = SYM
 PARAMS = (S.d3, S.d4, S.r2)
@@ -29,7 +30,7 @@ def _ns():
 
 def test_fk_matches_numeric_mdh_product():
     rng = np.random.default_rng(20030101)
-    f = sp.lambdify((S.theta1, S.theta2, S.theta3, *PARAMS), list(symbolic.forward_kinematics()), "numpy")
+    f = sp.lambdify((S.theta1, S.theta2, S.theta3, *PARAMS), list(symbolic_family.forward_kinematics()), "numpy")
     for _ in range(20):
         th = rng.uniform(-np.pi, np.pi, 3)
         d3, d4, r2 = rng.uniform(0.1, 3.0, 3)
@@ -44,14 +45,14 @@ def test_fk_matches_numeric_mdh_product():
 
 def test_fk_equals_printed_eq2():
     printed = _paper()["eq2"]
-    fk = symbolic.forward_kinematics()
+    fk = symbolic_family.forward_kinematics()
     for i, k in enumerate("xyz"):
         assert sp.simplify(fk[i] - sp.sympify(printed[k], locals=_ns())) == 0
 
 
 def test_det_jacobian_factorisation_and_numeric():
     rng = np.random.default_rng(7)
-    det = symbolic.det_jacobian()
+    det = symbolic_family.det_jacobian()
     expected = S.d4 * (S.d3 + S.d4 * sp.cos(S.theta3)) * (
         sp.sin(S.theta3) + sp.cos(S.theta2) * (S.d3 * sp.sin(S.theta3) - S.r2 * sp.cos(S.theta3))
     )
@@ -66,7 +67,7 @@ def test_det_jacobian_factorisation_and_numeric():
 
 def test_ik_relation_vanishes_on_fk():
     rng = np.random.default_rng(11)
-    rel = sp.lambdify((S.c3, S.s3, S.R, S.Z, *PARAMS), symbolic.ik_relation(), "numpy")
+    rel = sp.lambdify((S.c3, S.s3, S.R, S.Z, *PARAMS), symbolic_family.ik_relation(), "numpy")
     for _ in range(20):
         th = rng.uniform(-np.pi, np.pi, 3)
         d3, d4, r2 = rng.uniform(0.1, 3.0, 3)
@@ -79,7 +80,7 @@ def test_m_coefficients_against_print():
     pap = _paper()
     ns = _ns()
     R, L = S.R, S.L
-    derived = symbolic.ik_m_coefficients()
+    derived = symbolic_family.ik_m_coefficients()
     printed = {k: sp.sympify(v, locals=ns).subs(ns["L"], L) for k, v in pap["eq3_m"].items()}
     # printed m0 is written with -x^2 - y^2 = -(R - Z)
     printed["m0"] = printed["m0"].subs(S.x**2, R - S.Z - S.y**2)
@@ -90,8 +91,8 @@ def test_m_coefficients_against_print():
 
 def test_quartic_against_print_and_kinematics():
     pap = _paper()
-    m = symbolic.ik_m_coefficients()
-    P, coeffs = symbolic.quartic()
+    m = symbolic_family.ik_m_coefficients()
+    P, coeffs = symbolic_family.quartic()
     msyms = {k: sp.Symbol(k) for k in m}
     for k, v in pap["eq4_coefficients"].items():
         printed = sp.sympify(v, locals=msyms).subs({msyms[n]: m[n] for n in m})
@@ -115,8 +116,8 @@ def test_cusp_sextic_equals_lead_formula():
         + (-12 * d3**2 * d4 * r2 - 3 * d3 * r2 + 3 * d4 * r2**3 + 3 * d4 * r2) * t**2
         + 6 * d3 * d4 * r2**2 * t - (d3 * r2 + d4 * r2**3 + d4 * r2)
     )
-    assert sp.expand(symbolic.cusp_sextic().as_expr() - expected) == 0
-    # the numeric sextic of cuspidal.cusps, typed separately, is the same polynomial
+    assert sp.expand(symbolic_family.cusp_sextic().as_expr() - expected) == 0
+    # the numeric sextic of cuspidal.features.cusps, typed separately, is the same polynomial
     f = sp.lambdify((S.d3, S.d4, S.r2), sp.Poly(expected, t).all_coeffs(), "numpy")
     rng = np.random.default_rng(3)
     for p in rng.uniform(0.05, 3.0, (20, 3)):
@@ -129,8 +130,8 @@ def test_sextic_root_is_a_triple_root_of_P():
     P = 0 make t0 a triple root of the quartic (discriminant of P vanishes,
     P, P', P'' vanish)."""
     vals = {S.d3: sp.Integer(2), S.d4: sp.Rational(3, 2), S.r2: sp.Integer(1)}
-    Sx = sp.Poly(symbolic.cusp_sextic().as_expr().subs(vals), S.t)
-    P = symbolic.quartic()[0].as_expr().subs(vals)
+    Sx = sp.Poly(symbolic_family.cusp_sextic().as_expr().subs(vals), S.t)
+    P = symbolic_family.quartic()[0].as_expr().subs(vals)
     t0 = [r for r in Sx.real_roots()][0]
     t0 = sp.Float(sp.N(t0, 60), 60)
     E1 = sp.expand((1 + S.t**2) * sp.diff(P, S.t) - 4 * S.t * P).subs(S.t, t0)
@@ -148,14 +149,14 @@ def test_sextic_root_is_a_triple_root_of_P():
 
 def test_checks_raise_not_assert():
     """The derivation's checks survive python -O: they raise DerivationError."""
-    with pytest.raises(symbolic.DerivationError, match="boom"):
-        symbolic._check(False, "boom")
-    symbolic._check(True, "never")
+    with pytest.raises(symbolic_family.DerivationError, match="boom"):
+        symbolic_family._check(False, "boom")
+    symbolic_family._check(True, "never")
 
 
 def test_critical_curve_R_Z():
-    rz = symbolic.critical_curve_R_Z()
-    Sx = symbolic.cusp_sextic().as_expr()
+    rz = symbolic_family.critical_curve_R_Z()
+    Sx = symbolic_family.cusp_sextic().as_expr()
     dR = sp.factor(sp.diff(rz["R"], S.t))
     assert sp.rem(sp.numer(sp.together(dR)), Sx, S.t) == 0
     assert sp.rem(sp.numer(sp.together(sp.diff(rz["Z"], S.t))), Sx, S.t) == 0
@@ -171,7 +172,7 @@ PARAMS4 = (S.d3, S.d4, S.r2, S.r3)
 def test_fk_r3_matches_numeric_mdh_product():
     rng = np.random.default_rng(1401)
     f = sp.lambdify((S.theta1, S.theta2, S.theta3, *PARAMS4),
-                    list(symbolic.forward_kinematics_r3()), "numpy")
+                    list(symbolic_offset.forward_kinematics_r3()), "numpy")
     for _ in range(20):
         th = rng.uniform(-np.pi, np.pi, 3)
         d3, d4, r2 = rng.uniform(0.1, 3.0, 3)
@@ -188,7 +189,7 @@ def test_fk_r3_matches_numeric_mdh_product():
 
 def test_det_jacobian_r3_against_finite_differences():
     rng = np.random.default_rng(1402)
-    d = symbolic.det_jacobian_r3()
+    d = symbolic_offset.det_jacobian_r3()
     f = sp.lambdify((S.theta2, S.theta3, *PARAMS4), d["det"], "numpy")
     h = 1e-6
     for _ in range(10):
@@ -210,12 +211,12 @@ def test_det_jacobian_r3_against_finite_differences():
     assert sum(1 for fac, _m in factors if fac.free_symbols & angles) == 1
     B = S.r2 + S.d4 * sp.sin(S.theta3)
     assert sp.expand(d["on_F1"] - S.d3 * S.r3 * sp.sin(S.theta2) * B) == 0
-    assert sp.expand(d["det"].subs(S.r3, 0) - symbolic.det_jacobian(factored=False)) == 0
+    assert sp.expand(d["det"].subs(S.r3, 0) - symbolic_family.det_jacobian(factored=False)) == 0
 
 
 def test_quartic_r3_vanishes_on_fk_and_matches_kinematics():
     rng = np.random.default_rng(1403)
-    P, co = symbolic.quartic_r3()
+    P, co = symbolic_offset.quartic_r3()
     assert P.degree() == 4
     f = sp.lambdify((S.t, S.R, S.Z, *PARAMS4), P.as_expr(), "numpy")
     fco = sp.lambdify((S.R, S.Z, *PARAMS4), [co[k] for k in "abcde"], "numpy")
@@ -230,21 +231,21 @@ def test_quartic_r3_vanishes_on_fk_and_matches_kinematics():
         assert abs(f(np.tan(th[2] / 2), R, Z, d3, d4, r2, r3)) < 1e-9 * scale
         assert_allclose(fco(R, Z, d3, d4, r2, r3), m.quartic_coefficients(R, Z), rtol=1e-10, atol=1e-9)
     # only L -> L + r3^2 changes: P(R, Z; r3) = P(R - r3^2, Z - r3^2; 0)
-    P0 = symbolic.quartic()[0].as_expr()
+    P0 = symbolic_family.quartic()[0].as_expr()
     shifted = P.as_expr().subs({S.R: S.R + S.r3**2, S.Z: S.Z + S.r3**2}, simultaneous=True)
     assert sp.expand(shifted - P0) == 0
 
 
 def test_cusp_polynomial_r3_is_the_sextic_and_H_is_z2_on_the_singular_set():
-    sext = symbolic.cusp_polynomial_r3()
+    sext = symbolic_offset.cusp_polynomial_r3()
     assert not sext.as_expr().has(S.r3)
     rng = np.random.default_rng(1404)
-    adm = symbolic.cusp_admissibility_r3()
+    adm = symbolic_offset.cusp_admissibility_r3()
     fH = sp.lambdify((S.t, *PARAMS4), adm["H"].as_expr(), "numpy")
     fS = sp.lambdify((S.t, *PARAMS), sext.as_expr(), "numpy")
     from scipy.optimize import brentq
 
-    from cuspidal.cusps import cusp_admissibility
+    from cuspidal.features.sextic import cusp_admissibility
     for _ in range(6):
         d3, d4, r2 = rng.uniform(0.2, 2.5, 3)
         r3 = rng.uniform(-1.5, 1.5)
@@ -273,7 +274,7 @@ def test_cusp_polynomial_r3_is_the_sextic_and_H_is_z2_on_the_singular_set():
 
 
 def test_symmetries_r3_numerically():
-    sym = symbolic.symmetries_r3()
+    sym = symbolic_offset.symmetries_r3()
     assert all(v == 0 for k, v in sym.items() if k != "theta2_to_minus_theta2_alone")
     rng = np.random.default_rng(1405)
     for _ in range(10):
@@ -293,7 +294,7 @@ def test_symmetries_r3_numerically():
 def test_A_zero_is_a_simple_factor_of_the_sextic_discriminant():
     """Where two real roots of S meet besides disc_S: d4^2 = d3^2 + r2^2 (the
     chapter on r3 uses it: with an offset those roots can become cusps)."""
-    disc = sp.Poly(sp.discriminant(symbolic.cusp_sextic().as_expr(), S.t), S.d4)
+    disc = sp.Poly(sp.discriminant(symbolic_family.cusp_sextic().as_expr(), S.t), S.d4)
     a0 = sp.Poly(S.d3**2 - S.d4**2 + S.r2**2, S.d4)
     q, r = sp.div(disc, a0)
     assert r.is_zero

@@ -1,4 +1,4 @@
-"""Tests of cuspidal.tables: the one CSV writer/reader and value formatter."""
+"""Tests of cuspidal.base.tables: the one CSV writer/reader and value formatter."""
 from __future__ import annotations
 
 import math
@@ -9,7 +9,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from cuspidal import tables
+from cuspidal.base import tables
 
 COLUMNS = ("name", "x", "n", "flag", "q")
 

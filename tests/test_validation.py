@@ -1,4 +1,4 @@
-"""Tests of cuspidal.validation and of the checks of the public functions."""
+"""Tests of cuspidal.base.validation and of the checks of the public functions."""
 from __future__ import annotations
 
 import numpy as np
@@ -20,7 +20,7 @@ from cuspidal import (
     singular_curves,
     workspace_regions,
 )
-from cuspidal.validation import positive_array, real_array, validate_length
+from cuspidal.base.validation import positive_array, real_array, validate_length
 
 M = Manipulator(2.0, 1.5, 1.0)
 

@@ -25,7 +25,7 @@ Which paper element a label reproduces is read from the label itself:
 
 The paper's tables are displayed by notebook cells as Markdown outputs, each
 in a MyST ``{table}`` directive with a caption and a ``:name:`` (written by
-``cuspidal.report.named_table``): the name is the table's stable anchor.
+``cuspidal.studies.report.named_table``): the name is the table's stable anchor.
 `TABLES` lists the names that must exist and on which page. A name that is
 not found there, or that names something other than a table, is a warning, so
 the ``-W`` build fails instead of silently losing a citation.

@@ -6,15 +6,22 @@ curves, aspects, genericity, homotopy classes, cusps, nodes, regions of the
 workspace with their numbers of IK solutions, and one :func:`classify`.
 """
 
-from .aspects import Aspects, aspects
-from .batch import classify_many
-from .classify import Classification, UnresolvedError, classify
-from .cusps import CuspPoints, count_cusps, cusp_points
-from .ik import ik, n_ik
-from .kinematics import Manipulator, det_jacobian, fk, jacobian, quartic_coefficients
-from .nodes import node_points
-from .regions import Regions, workspace_regions
-from .singularities import (
+from cuspidal.classification.batch import classify_many
+from cuspidal.classification.classify import classify
+from cuspidal.classification.result import Classification, UnresolvedError
+from cuspidal.features.aspects import Aspects, aspects
+from cuspidal.features.cusps import count_cusps, cusp_points
+from cuspidal.features.nodes import node_points
+from cuspidal.features.sextic import CuspPoints
+from cuspidal.model.ik import ik, n_ik
+from cuspidal.model.kinematics import (
+    Manipulator,
+    det_jacobian,
+    fk,
+    jacobian,
+    quartic_coefficients,
+)
+from cuspidal.singular.singularities import (
     SingularCurve,
     critical_curves,
     crossing_points,
@@ -23,6 +30,7 @@ from .singularities import (
     is_generic,
     singular_curves,
 )
+from cuspidal.workspace.regions import Regions, workspace_regions
 
 __version__: str = __import__("importlib.metadata").metadata.version("cuspidal")  # pyproject.toml
 

@@ -1,6 +1,6 @@
-"""``python -m cuspidal``: see :mod:`cuspidal.cli`."""
+"""``python -m cuspidal``: see :mod:`cuspidal.cli.command`."""
 import sys
 
-from .cli import main
+from cuspidal.cli.command import main
 
 sys.exit(main())

@@ -2,11 +2,11 @@
 
 1. **Elimination** (:func:`elimination`, module :mod:`.projection`).  The cusps
    of a manipulator are the real roots ``t`` of the sextic ``S(t)`` of
-   :func:`cuspidal.symbolic.cusp_sextic` that are *admissible* (``Z = z^2 > 0``
+   :func:`cuspidal.model.symbolic_family.cusp_sextic` that are *admissible* (``Z = z^2 > 0``
    on the critical curve).  Their number can only change where two roots of
    ``S`` meet (the discriminant), where a root escapes to ``t = oo`` (the
    leading coefficient; ``theta3 = pi``), or where a root meets a zero or pole
-   of ``Z(t)`` (:func:`cuspidal.symbolic.critical_curve_R_Z`): ``cos theta2 =
+   of ``Z(t)`` (:func:`cuspidal.model.symbolic_family.critical_curve_R_Z`): ``cos theta2 =
    +-1``, ``A = 0`` or the pole ``d3 s3 - r2 c3 = 0``.  Each of these is a
    resultant or discriminant in ``t``, factored over ``ZZ`` (python-flint,
    module :mod:`.flintpoly`).  Factors with no zero in the open positive octant
@@ -21,7 +21,7 @@
 
    ``A_zero`` and ``disc_S`` are the two surfaces printed in Section 3
    (the printed octic lacks its term ``-d4^4 r2^4``).  Their meanings, values,
-   gradients and distances are in the catalogue :mod:`cuspidal.surfaces`.
+   gradients and distances are in the catalogue :mod:`cuspidal.singular.surfaces`.
 
 2. **CAD** (:func:`cad`, module :mod:`.decomposition`).  Projection in the
    order ``d4``, then ``r2``: leading coefficients, trailing coefficients

@@ -11,7 +11,8 @@ from fractions import Fraction
 
 import flint
 
-from .. import tolerances
+from cuspidal.base import tolerances
+
 from .flintpoly import CTX, coeff, degree, vars_of
 from .roots import Root, stack
 

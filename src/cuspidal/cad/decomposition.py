@@ -16,7 +16,8 @@ from dataclasses import dataclass
 from fractions import Fraction
 from functools import lru_cache
 
-from .. import surfaces
+from cuspidal.singular import surfaces
+
 from .certificates import certify_spurious
 from .flintpoly import to_sympy, univariate
 from .projection import elimination, project
@@ -234,7 +235,7 @@ def separating_surfaces() -> dict:
     (cylinders over curves of the ``(d3, r2)`` plane) and the non-spurious
     level-1 factors (planes ``d3 = c``), in that order, under the CAD's
     names (a polynomial of two levels appears twice).  The same polynomials
-    are the CAD entries of :data:`cuspidal.surfaces.CATALOGUE`.
+    are the CAD entries of :data:`cuspidal.singular.surfaces.CATALOGUE`.
     """
     c = cad()
     out = dict(c.level3)
@@ -245,7 +246,7 @@ def separating_surfaces() -> dict:
 
 
 def other_surfaces() -> dict:
-    """The surfaces of :data:`cuspidal.surfaces.CATALOGUE` that are not the CAD's, as before.
+    """The surfaces of :data:`cuspidal.singular.surfaces.CATALOGUE` that are not the CAD's, as before.
 
     ``d4_eq_d3`` (``d4 - d3``, the lines ``d3 + d4 cos theta3 = 0`` of
     singular points appear) and ``lines_tangent``, ``(d4^2 - d3^2)(1 - d3)^2

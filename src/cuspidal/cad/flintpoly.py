@@ -13,7 +13,7 @@ from fractions import Fraction
 import flint
 import sympy as sp
 
-from .. import symbolic
+from cuspidal.model import symbolic_family
 
 __all__ = [
     "NAMES",
@@ -34,7 +34,7 @@ __all__ = [
 NAMES = ("t", "d3", "r2", "d4")
 #: The flint context of every CAD polynomial.
 CTX = flint.fmpz_mpoly_ctx.get(NAMES, "lex")
-_SYMS = {n: getattr(symbolic.SYM, n) for n in NAMES}
+_SYMS = {n: getattr(symbolic_family.SYM, n) for n in NAMES}
 _IDX = {n: i for i, n in enumerate(NAMES)}
 
 

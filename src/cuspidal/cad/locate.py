@@ -16,7 +16,9 @@ from functools import lru_cache
 import numpy as np
 import sympy as sp
 
-from ..validation import SUPPORTED_MAX, SUPPORTED_MIN, supported_range_message
+from cuspidal.base.tolerances import SUPPORTED_MAX, SUPPORTED_MIN
+from cuspidal.base.validation import supported_range_message
+
 from .decomposition import cad
 from .flintpoly import frac, specialise, univariate
 from .roots import stack
@@ -147,7 +149,7 @@ def locate_cell(*args, d3=None, d4=None, r2=None) -> tuple[int, int, int]:
         not a real number (a bool, a string, a complex, a list...).
     ValueError
         If a coordinate is not finite and > 0, or outside the supported range
-        ``[1e-5, 1e5]`` (:mod:`cuspidal.tolerances`).
+        ``[1e-5, 1e5]`` (:mod:`cuspidal.base.tolerances`).
     OnBoundaryError
         If it lies on a cell boundary (a zone boundary in ``d3``, a section
         of the ``(d3, r2)`` stack, or one of the surfaces in ``d4``); a

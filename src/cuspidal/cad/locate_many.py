@@ -11,7 +11,7 @@ all points at once:
    ``(d3, r2)``.
 
 The roots of one polynomial are the eigenvalues of its companion matrix
-(:func:`cuspidal.numerics.batch_roots`).  Each approximation ``z_i`` of the
+(:func:`cuspidal.base.numerics.batch_roots`).  Each approximation ``z_i`` of the
 ``n`` roots gets an inclusion disk of radius ``n |W_i|``, ``W_i = p(z_i) /
 (a_n prod_{j != i} (z_i - z_j))`` (the Weierstrass correction): the union of
 the disks holds every root, and a disk disjoint from the others holds exactly
@@ -21,7 +21,7 @@ A disk centred on the real axis that holds one root holds a real one (the
 polynomial is real).  ``|W_i|`` is bounded from above with the rounding
 errors of the coefficients (evaluated from the CAD's integer polynomials at the
 exact doubles ``d3``, ``r2``), of Horner's rule and of the product
-(:data:`cuspidal.tolerances.LOCATE_ERROR_INFLATION`).  A point is *certified*
+(:data:`cuspidal.base.tolerances.LOCATE_ERROR_INFLATION`).  A point is *certified*
 at a level when every disk meeting the segment ``[0, x]`` of the real axis is
 isolated, centred on the axis and inside ``(0, x)``; the count of roots below
 ``x`` is then the number of those disks, exactly.  The points left undecided
@@ -38,9 +38,10 @@ from functools import lru_cache
 
 import numpy as np
 
-from ..numerics import batch_roots
-from ..tolerances import LOCATE_CHUNK, LOCATE_ERROR_INFLATION
-from ..validation import check_supported, positive_array
+from cuspidal.base.numerics import batch_roots
+from cuspidal.base.tolerances import LOCATE_CHUNK, LOCATE_ERROR_INFLATION
+from cuspidal.base.validation import check_supported, positive_array
+
 from .decomposition import cad
 from .flintpoly import NAMES, frac, univariate
 from .locate import OnBoundaryError, check_keywords, locate_cell

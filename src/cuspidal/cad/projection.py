@@ -2,8 +2,8 @@
 
 :func:`elimination` gives the surfaces of parameter space where the number of
 cusps may change: resultants and the discriminant in ``t`` of the cusp sextic
-``S(t)`` (:func:`cuspidal.symbolic.cusp_sextic`) with the zeros and poles of
-``Z(t)`` (:func:`cuspidal.symbolic.critical_curve_R_Z`), factored over ``ZZ``.
+``S(t)`` (:func:`cuspidal.model.symbolic_family.cusp_sextic`) with the zeros and poles of
+``Z(t)`` (:func:`cuspidal.model.symbolic_family.critical_curve_R_Z`), factored over ``ZZ``.
 :func:`project` is one step of the projection (leading and trailing
 coefficients, discriminants, pairwise resultants).  Factors with a definite
 sign on the open orthant are dropped, each with its certificate.
@@ -17,7 +17,8 @@ from functools import lru_cache
 import flint
 import sympy as sp
 
-from .. import symbolic
+from cuspidal.model import symbolic_family
+
 from .certificates import definite_sign
 from .flintpoly import coeff, degree, key, normalise, to_flint, to_sympy
 
@@ -80,7 +81,7 @@ def _collect(sources, store: dict) -> dict:
 
 def _check_z_numerator(zn, known: set) -> None:
     """Every factor of the numerator of ``Z(t)`` is one of the polynomials eliminated against."""
-    t = symbolic.SYM.t
+    t = symbolic_family.SYM.t
     for g, _ in sp.factor_list(zn)[1]:
         if g.has(t) and key(normalise(to_flint(g))) not in known:
             raise RuntimeError(f"unexpected factor {g} of the numerator of Z(t)")
@@ -98,8 +99,8 @@ def elimination() -> dict:
         order that names the factors), the factors every irreducible factor
         met, kept (can vanish in the open octant) or dropped with the reason.
     """
-    S = to_flint(symbolic.cusp_sextic().as_expr())
-    rz = symbolic.critical_curve_R_Z()
+    S = to_flint(symbolic_family.cusp_sextic().as_expr())
+    rz = symbolic_family.critical_curve_R_Z()
     zn, _ = sp.fraction(rz["Z"])
     an, _ = sp.fraction(rz["A"])
     c2n, c2d = sp.fraction(rz["c2"])

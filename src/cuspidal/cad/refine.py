@@ -31,7 +31,9 @@ from functools import lru_cache
 
 import sympy as sp
 
-from .. import surfaces, symbolic
+from cuspidal.model import symbolic_family
+from cuspidal.singular import surfaces
+
 from .decomposition import cad
 from .flintpoly import to_flint, univariate
 from .locate import locate_cell
@@ -82,7 +84,7 @@ def refined_cells(name: str) -> tuple[RefinedCell, ...]:
     Parameters
     ----------
     name : str
-        A surface of :data:`cuspidal.surfaces.CATALOGUE` (name or alias).
+        A surface of :data:`cuspidal.singular.surfaces.CATALOGUE` (name or alias).
 
     Returns
     -------
@@ -94,7 +96,7 @@ def refined_cells(name: str) -> tuple[RefinedCell, ...]:
     poly = surfaces.surface(name).polynomial
     level3, level2, level1 = _levels_with(name)
     crit = positive_roots({n: univariate(f, "d3") for n, f in level1.items()}, "d3")
-    d3, d4, r2 = symbolic.SYM.d3, symbolic.SYM.d4, symbolic.SYM.r2
+    d3, d4, r2 = symbolic_family.SYM.d3, symbolic_family.SYM.d4, symbolic_family.SYM.r2
     out = []
     for x3 in samples(crit):
         for x2 in samples(stack(level2, "r2", {"d3": x3})):

@@ -14,7 +14,8 @@ from fractions import Fraction
 
 import sympy as sp
 
-from .. import tolerances
+from cuspidal.base import tolerances
+
 from .flintpoly import degree, frac, specialise
 
 __all__ = ["Root", "simplest_between", "positive_roots", "samples", "stack", "has_positive_root"]
@@ -25,7 +26,7 @@ class Root:
     """A real algebraic number: a root of the polynomial ``name`` isolated in ``[lo, hi]``.
 
     ``value`` is a float approximation (the midpoint of an interval of width
-    :data:`cuspidal.tolerances.ROOT_VALUE_WIDTH`); ``lo == hi`` for a
+    :data:`cuspidal.base.tolerances.ROOT_VALUE_WIDTH`); ``lo == hi`` for a
     rational root.
     """
 

@@ -48,7 +48,7 @@ counted by the region sweep of :func:`cuspidal.classify`): 9 domains with
 The derivations (from the library's polynomials: the CAD's ``disc_S`` and
 tangency surfaces, the quartic (4) on the node spheres) are in
 :func:`derive`; the chapter "After the paper" prints them.  Numerical
-constants of this module (to be moved to :mod:`cuspidal.tolerances` at merge
+constants of this module (to be moved to :mod:`cuspidal.base.tolerances` at merge
 time) are named below with their reason.
 """
 from __future__ import annotations

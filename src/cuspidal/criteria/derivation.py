@@ -5,7 +5,8 @@ from functools import lru_cache
 
 import sympy as sp
 
-from .. import cad, symbolic
+from cuspidal import cad
+from cuspidal.model import symbolic_family
 
 __all__ = ["derive"]
 
@@ -30,7 +31,7 @@ def derive() -> dict:
     2. The tangency surfaces ``cusp_on_z0_+-`` and ``A_zero`` of the CAD solved
        for ``d4``.
     3. Nodes: on the sphere ``R = d4^2 + s`` (``s = +-s1 s2``) the quartic (4)
-       ``P = a t^4 + ... + e`` (:func:`cuspidal.symbolic.quartic`) has two
+       ``P = a t^4 + ... + e`` (:func:`cuspidal.model.symbolic_family.quartic`) has two
        double roots when ``e b^2 = a d^2``, linear in ``Z``:
        ``Z = (a0 d^2 - e0 b^2) / (b^2 - d^2)``; ``Z = 0`` and ``R - Z = 0``
        are then solved for ``d4^2``.
@@ -44,7 +45,7 @@ def derive() -> dict:
         function of ``s``), ``node_Z_zero`` (``d4^2`` where the product over
         both signs of ``s`` of ``Z`` vanishes), ``node_rho_zero``.
     """
-    S = symbolic.SYM
+    S = symbolic_family.SYM
     d3, d4, r2, R, Z = S.d3, S.d4, S.r2, S.R, S.Z
     w, s = sp.symbols("w s", positive=True)
     surf = cad.separating_surfaces()
@@ -72,7 +73,7 @@ def derive() -> dict:
             raise RuntimeError(f"{name} is not linear in d4^2")
         out[name] = sp.factor(sol[0])
     # 3. nodes
-    _, co = symbolic.quartic()
+    _, co = symbolic_family.quartic()
     sub = {R: d4**2 + s}
     a0, b, c0, dd, e0 = (_reduce_sqrt(co[k].subs(Z, 0).subs(sub), s, Q) for k in "abcde")
     if sp.expand(co["a"] - co["a"].subs(Z, 0) - Z) != 0 or sp.expand(co["e"] - co["e"].subs(Z, 0) - Z) != 0:

@@ -5,10 +5,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..kinematics import Manipulator, jacobian, quartic_coefficients
-from ..tolerances import SINGULAR_RATIO
+from cuspidal.base.tolerances import SINGULAR_RATIO
+from cuspidal.model.kinematics import Manipulator, jacobian, quartic_coefficients
 
-__all__ = ["SINGULAR_RATIO", "DesignCriteria", "design_criteria", "n_real_roots_quartic"]
+__all__ = ["DesignCriteria", "design_criteria", "n_real_roots_quartic"]
 
 
 @dataclass(frozen=True)

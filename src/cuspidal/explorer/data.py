@@ -4,7 +4,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from .. import paths
+from cuspidal.base import paths
 
 __all__ = ["JS_GLOBAL", "write_data", "read_data", "out_dir"]
 

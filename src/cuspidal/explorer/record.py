@@ -3,15 +3,16 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import cad
-from ..aspects import aspects
-from ..classify import classify
-from ..cusps import cusp_points
-from ..dense_atlas.summary import family
-from ..kinematics import Manipulator
-from ..nodes import node_points
-from ..regions import workspace_regions
-from ..singularities import critical_curves, singular_curves
+from cuspidal import cad
+from cuspidal.classification.classify import classify
+from cuspidal.features.aspects import aspects
+from cuspidal.features.cusps import cusp_points
+from cuspidal.features.nodes import node_points
+from cuspidal.model.kinematics import Manipulator
+from cuspidal.singular.singularities import critical_curves, singular_curves
+from cuspidal.studies.dense_atlas.summary import family
+from cuspidal.workspace.regions import workspace_regions
+
 from .polylines import SIMPLIFY_JOINT, SIMPLIFY_SECTION, encode_polyline, round4, simplify, wrap_angle
 
 __all__ = ["point_record", "record"]

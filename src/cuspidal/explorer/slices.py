@@ -7,9 +7,10 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import paths
-from ..dense_atlas.labels import load_surfaces, positive_real_roots
-from ..tolerances import IMAG_TOL, LABEL_GAP, MIN_GAP
+from cuspidal.base import paths
+from cuspidal.base.tolerances import IMAG_TOL, LABEL_GAP, MIN_GAP
+from cuspidal.studies.dense_atlas.labels import load_surfaces, positive_real_roots
+
 from .data import write_data
 from .polylines import QUANTUM, round4
 from .record import record

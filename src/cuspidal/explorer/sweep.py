@@ -5,10 +5,11 @@ import json
 
 import numpy as np
 
-from .. import paths
-from ..classify import classify
-from ..kinematics import Manipulator
-from ..tolerances import IMAG_TOL, SWEEP_GAP
+from cuspidal.base import paths
+from cuspidal.base.tolerances import IMAG_TOL, SWEEP_GAP
+from cuspidal.classification.classify import classify
+from cuspidal.model.kinematics import Manipulator
+
 from .slices import D4_MAX
 
 __all__ = ["SWEEP_D3", "SWEEP_R2", "named_roots", "sweep_values", "sweep_state", "sweep_events"]

@@ -6,9 +6,10 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import cad
-from ..kinematics import Manipulator
-from ..plotting import plot_joint_space, plot_section, use_book_style
+from cuspidal import cad
+from cuspidal.model.kinematics import Manipulator
+from cuspidal.plotting import plot_joint_space, plot_section, use_book_style
+
 from .data import out_dir, write_data
 from .sweep import SWEEP_D3, SWEEP_R2, sweep_events, sweep_state, sweep_values
 

@@ -7,8 +7,10 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import cad, paths
-from ..tolerances import IMAG_TOL
+from cuspidal import cad
+from cuspidal.base import paths
+from cuspidal.base.tolerances import IMAG_TOL
+
 from .data import write_data
 from .polylines import round4
 from .slices import D4_MAX, R2_MAX

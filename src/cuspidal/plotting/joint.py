@@ -9,9 +9,10 @@ from matplotlib.colors import ListedColormap
 from matplotlib.lines import Line2D
 from scipy import ndimage
 
-from ..kinematics import Manipulator
-from ..numerics import UnionFind, wrap
-from ..singularities import crossing_points, f1_theta3
+from cuspidal.base.numerics import UnionFind, wrap
+from cuspidal.model.kinematics import Manipulator
+from cuspidal.singular.singularities import crossing_points, f1_theta3
+
 from .style import (
     ASPECT_LABEL_GID,
     ASPECT_PALETTE,

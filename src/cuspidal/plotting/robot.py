@@ -4,7 +4,7 @@ Modified Denavit--Hartenberg (Khalil--Kleinfinger) frames, as in the
 paper: ``T_i = Rx(alpha_i) Tx(d_i) Rz(theta_i) Tz(r_i)`` with
 ``alpha_1 = 0, d_1 = 0, r_1 = 0``; ``alpha_2 = -90 deg, d_2 = 1, r_2``;
 ``alpha_3 = +90 deg, d_3, r_3 = 0``; the end point at ``(d_4, 0, 0)`` in
-frame 3 (:func:`cuspidal.kinematics.mdh_transform`).
+frame 3 (:func:`cuspidal.model.kinematics.mdh_transform`).
 """
 from __future__ import annotations
 
@@ -15,7 +15,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
-from ..kinematics import Manipulator, check_manipulator, fk, mdh_transform
+from cuspidal.model.kinematics import Manipulator, check_manipulator, fk, mdh_transform
 
 __all__ = ["DEFAULT_POSE", "link_frames", "plot_architecture"]
 
@@ -34,7 +34,7 @@ def link_frames(m: Manipulator, theta: Sequence[float]) -> tuple[np.ndarray, np.
     -------
     (ndarray, ndarray)
         The three homogeneous transforms ``0T1, 0T2, 0T3``, shape (3, 4, 4),
-        and the end point, shape (3,) (equal to :func:`cuspidal.kinematics.fk`).
+        and the end point, shape (3,) (equal to :func:`cuspidal.model.kinematics.fk`).
     """
     check_manipulator(m)
     t1, t2, t3 = (float(v) for v in theta)

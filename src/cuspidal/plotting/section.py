@@ -12,11 +12,12 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.ticker import FuncFormatter, MaxNLocator
 
-from ..ik import n_ik
-from ..kinematics import Manipulator
-from ..regions import Region
-from ..singularities import f1_points
-from ..tolerances import INSET_COST_TOL, TICK_ZERO_TOL, TINY
+from cuspidal.base.tolerances import INSET_COST_TOL, TICK_ZERO_TOL, TINY
+from cuspidal.model.ik import n_ik
+from cuspidal.model.kinematics import Manipulator
+from cuspidal.singular.singularities import f1_points
+from cuspidal.workspace.region_sweep import Region
+
 from .joint import plot_joint_space
 from .style import (
     CUSP_STYLE,

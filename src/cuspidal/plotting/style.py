@@ -16,11 +16,11 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
-from .. import paths
-from ..cusps import cusp_points
-from ..nodes import node_points
-from ..regions import workspace_regions
-from ..singularities import critical_curves, singular_curves
+from cuspidal.base import paths
+from cuspidal.features.cusps import cusp_points
+from cuspidal.features.nodes import node_points
+from cuspidal.singular.singularities import critical_curves, singular_curves
+from cuspidal.workspace.regions import workspace_regions
 
 __all__ = [
     "BOOK_STYLE",
@@ -82,7 +82,7 @@ def save_figure(fig: Figure, name: str, formats: Iterable[str] = paths.FIGURE_FO
     name : str
         Bare file stem.
     formats : iterable of str
-        File extensions (default :data:`cuspidal.paths.FIGURE_FORMATS`).
+        File extensions (default :data:`cuspidal.base.paths.FIGURE_FORMATS`).
     """
     written: dict[str, Path] = {}
     with mpl.rc_context({"svg.hashsalt": BOOK_STYLE["svg.hashsalt"]}):

@@ -1,0 +1,238 @@
+"""Checks of public arguments (layer 0).
+
+Each check returns the value converted (a float or a float array) or raises a
+:class:`TypeError` (wrong kind of object) or :class:`ValueError` (right kind,
+wrong value) whose message names the parameter and the allowed range.
+"""
+from __future__ import annotations
+
+import math
+import numbers
+
+import numpy as np
+
+from cuspidal.base.tolerances import SUPPORTED_MAX, SUPPORTED_MIN
+
+__all__ = [
+    "validate_length",
+    "validate_offset",
+    "check_instance",
+    "real_array",
+    "positive_array",
+    "check_shape",
+    "check_supported",
+    "validate_tolerance",
+    "supported_range_message",
+]
+
+
+def _describe(value: object) -> str:
+    return f"{value!r} of type {type(value).__name__}"
+
+
+def validate_length(name: str, value: object) -> float:
+    """Return ``value`` as a float after checking it is a finite length > 0.
+
+    Parameters
+    ----------
+    name : str
+        The parameter's name, for the message.
+    value : object
+        The value to check.
+
+    Raises
+    ------
+    ValueError
+        If ``value`` is a bool, not a real number, NaN, infinite, zero or
+        negative.  The message names the parameter and the allowed range.
+
+    Examples
+    --------
+    >>> validate_length("d3", 2)
+    2.0
+    >>> validate_length("d3", -1.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: d3 must be a finite real number > 0 (a length divided by d2); got -1.0
+    """
+    allowed = f"{name} must be a finite real number > 0 (a length divided by d2)"
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise ValueError(f"{allowed}; got {_describe(value)}")
+    v = float(value)
+    if math.isnan(v) or math.isinf(v):
+        raise ValueError(f"{allowed}; got {v!r}")
+    if v <= 0.0:
+        raise ValueError(f"{allowed}; got {v!r}")
+    return v
+
+
+def validate_offset(name: str, value: object) -> float:
+    """Return ``value`` as a float after checking it is a finite real number.
+
+    For the offset ``r3`` (a signed length along the last joint axis, divided
+    by ``d2``): any finite real, zero included.  ``-0.0`` is returned as
+    ``0.0`` so that ``r3 = -0.0`` is the paper's family exactly.
+
+    Raises
+    ------
+    ValueError
+        If ``value`` is a bool, not a real number, NaN or infinite.  The
+        message names the parameter and the allowed range.
+
+    Examples
+    --------
+    >>> validate_offset("r3", -0.25)
+    -0.25
+    >>> validate_offset("r3", float("nan"))
+    Traceback (most recent call last):
+    ...
+    ValueError: r3 must be a finite real number (a signed offset divided by d2; 0 is the paper's family); got nan
+    """
+    allowed = f"{name} must be a finite real number (a signed offset divided by d2; 0 is the paper's family)"
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise ValueError(f"{allowed}; got {_describe(value)}")
+    v = float(value)
+    if not math.isfinite(v):
+        raise ValueError(f"{allowed}; got {v!r}")
+    return v + 0.0  # -0.0 -> 0.0
+
+
+def check_instance(name: str, value: object, cls: type, what: str) -> None:
+    """Raise :class:`TypeError` unless ``value`` is an instance of ``cls``.
+
+    ``what`` describes the allowed values in the message.
+    """
+    if not isinstance(value, cls):
+        raise TypeError(f"{name} must be {what}; got {_describe(value)}")
+
+
+def _real_kind(name: str, value: object, what: str) -> np.ndarray:
+    """``value`` as a float array, refusing non-real kinds (:class:`TypeError`)."""
+    if isinstance(value, np.ndarray):
+        arr = value
+    elif isinstance(value, (str, bytes)):
+        raise TypeError(f"{name} must be {what}; got {_describe(value)}")
+    else:
+        try:
+            arr = np.asarray(value)
+        except (ValueError, TypeError) as exc:  # ragged nested sequences
+            raise TypeError(f"{name} must be {what}; got {_describe(value)}") from exc
+    kind = arr.dtype.kind
+    if isinstance(value, (list, tuple)) and kind in "iuf":
+        # numpy turns [True, 1.5] into floats: look at the elements themselves
+        kind = "O"
+        try:
+            arr = np.asarray(value, dtype=object)
+        except (ValueError, TypeError) as exc:  # pragma: no cover - converted above
+            raise TypeError(f"{name} must be {what}; got {_describe(value)}") from exc
+    if kind == "O":
+        flat = arr.ravel().tolist()
+        if any(isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real) for v in flat):
+            raise TypeError(f"{name} must be {what}; got {_describe(value)}")
+    elif kind not in "iuf":
+        raise TypeError(f"{name} must be {what}; got {_describe(value)}")
+    return np.asarray(arr, dtype=float)
+
+
+def real_array(name: str, value: object, what: str = "finite real numbers") -> np.ndarray:
+    """``value`` as a float array, checking it holds finite real numbers only.
+
+    Bools, complex numbers, strings and other objects are refused with a
+    :class:`TypeError`; NaN and infinities with a :class:`ValueError`.
+
+    Parameters
+    ----------
+    name : str
+        The parameter's name, for the message.
+    value : object
+        A real number or an array_like of real numbers.
+    what : str
+        Description of the allowed values, for the message.
+
+    Returns
+    -------
+    ndarray of float
+    """
+    out = _real_kind(name, value, what)
+    if not np.all(np.isfinite(out)):
+        raise ValueError(f"{name} must be {what}; got non-finite values in {value!r}")
+    return out
+
+
+def positive_array(name: str, value: object) -> np.ndarray:
+    """Like :func:`real_array`, also requiring every value to be > 0 (a length).
+
+    A NaN, an infinity or a value <= 0 is reported with its index (the first
+    one) and the value itself.
+    """
+    what = "finite real numbers > 0 (lengths divided by d2)"
+    arr = _real_kind(name, value, what)
+    bad = ~np.isfinite(arr) | ~(arr > 0.0)
+    if np.any(bad):
+        if arr.ndim == 0:
+            raise ValueError(f"{name} must be {what}; got {float(arr)!r}")
+        i = tuple(int(k) for k in np.argwhere(bad)[0])
+        where = i[0] if len(i) == 1 else i
+        raise ValueError(f"{name} must be {what}; got {float(arr[i])!r} at index {where}")
+    return arr
+
+
+def check_shape(name: str, arr: np.ndarray, last: int | None = None,
+                shape: tuple[int, ...] | None = None, what: str = "") -> None:
+    """Raise :class:`ValueError` unless ``arr`` has the given (trailing) shape."""
+    if shape is not None and arr.shape != shape:
+        raise ValueError(f"{name} must be {what or f'of shape {shape}'}; got shape {arr.shape}")
+    if last is not None and arr.shape[-1:] != (last,):
+        raise ValueError(f"{name} must be {what or f'of shape (..., {last})'}; got shape {arr.shape}")
+
+
+def supported_range_message(name: str) -> str:
+    """The start of the message of :func:`check_supported`."""
+    return (f"{name} must be in the supported range [{SUPPORTED_MIN:g}, {SUPPORTED_MAX:g}] "
+            "(lengths over d2; outside it the floating-point computations are not trustworthy)")
+
+
+def check_supported(name: str, value: object) -> None:
+    """Raise :class:`ValueError` unless every value lies in the supported range.
+
+    The supported range ``[SUPPORTED_MIN, SUPPORTED_MAX]`` of a length (its
+    reason is in :mod:`cuspidal.base.tolerances`).  ``value`` is a float or a float
+    array already checked by :func:`validate_length` / :func:`positive_array`;
+    for an array the message names the index of the first value outside.
+
+    Examples
+    --------
+    >>> try:
+    ...     check_supported("d4", 1e20)
+    ... except ValueError as exc:
+    ...     print(str(exc)[:49])
+    d4 must be in the supported range [1e-05, 100000]
+    """
+    arr = np.asarray(value, dtype=float)
+    bad = (arr < SUPPORTED_MIN) | (arr > SUPPORTED_MAX)
+    if not np.any(bad):
+        return
+    if arr.ndim == 0:
+        raise ValueError(f"{supported_range_message(name)}; got {float(arr)!r}")
+    i = tuple(int(k) for k in np.argwhere(bad)[0])
+    where = i[0] if len(i) == 1 else i
+    raise ValueError(f"{supported_range_message(name)}; got {float(arr[i])!r} at index {where}")
+
+
+def validate_tolerance(name: str, value: object) -> float:
+    """Return ``value`` as a float after checking it is a finite real >= 0.
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is a bool or not a real number.
+    ValueError
+        If it is NaN, infinite or negative.
+    """
+    allowed = f"{name} must be a finite real number >= 0 (a tolerance)"
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{allowed}; got {_describe(value)}")
+    v = float(value)
+    if not math.isfinite(v) or v < 0.0:
+        raise ValueError(f"{allowed}; got {v!r}")
+    return v

@@ -1,0 +1,430 @@
+"""Singular curves on the joint torus and their images in the workspace.
+
+With ``c_i = cos(theta_i)`` and ``s_i = sin(theta_i)`` the Jacobian
+determinant factorises (see :func:`cuspidal.model.kinematics.det_jacobian`) as::
+
+    det J = d4 * F1(theta3) * F2(theta2, theta3)
+    F1 = d3 + d4 c3                       (end point on the axis of joint 2)
+    F2 = s3 + c2 (d3 s3 - r2 c3)
+
+* ``F2 = 0`` is always two disjoint closed curves, each a graph over
+  ``theta2``: ``theta3 = atan2(r2 c2, 1 + d3 c2) + k pi`` (``k = 0, 1``), since
+  the vector ``(1 + d3 c2, r2 c2)`` never vanishes for ``r2 > 0``.  Both wind
+  once along the ``theta2`` generator: homotopy class ``(1, 0)``.
+* ``F1 = 0`` is empty for ``d4 < d3``, the double line ``theta3 = pi`` for
+  ``d4 = d3`` and the two lines ``theta3 = +-arccos(-d3/d4)`` for ``d4 > d3``.
+  Each such line maps to a single point of the section (the end point lies on
+  the axis of joint 2, so ``theta2`` does not move it).
+
+The images of the ``F2`` curves in the half-plane section
+``(rho, z) = (sqrt(x^2 + y^2), z)`` are the critical-value curves.  On them
+``cos theta2 = -s3 / (d3 s3 - r2 c3)``.
+
+With an offset ``r3 != 0`` the factor ``F1`` is gone and the singular set is
+made of the closed curves of :mod:`cuspidal.singular.offset` (factor ``'arc'``, and
+``'line'`` on the degenerate family ``d4^2 = d3^2 + r2^2``):
+:func:`singular_curves`, :func:`critical_curves`, :func:`crossing_points`,
+:func:`is_generic`, :func:`f1_points` and :func:`homotopy_class` handle it;
+the ``F1``/``F2`` formulas (:func:`f2_theta3`, :func:`f1_theta3`,
+:func:`f2_cos_theta2`, :func:`arc_point`) refuse it (their ``r3 != 0``
+counterparts are in :mod:`cuspidal.singular.offset`).
+"""
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from cuspidal.base.numerics import TWO_PI, wrap
+from cuspidal.model import offset_chart
+from cuspidal.model.kinematics import Manipulator, check_manipulator
+from cuspidal.singular import offset, offset_arcs
+
+__all__ = [
+    "SingularCurve",
+    "f2_theta3",
+    "f1_theta3",
+    "f2_cos_theta2",
+    "singular_curves",
+    "crossing_points",
+    "is_generic",
+    "arc_point",
+    "critical_curves",
+    "f1_points",
+    "count_jumps",
+    "homotopy_class",
+]
+
+def f2_theta3(m: Manipulator, theta2: ArrayLike, branch: int = 0) -> np.ndarray:
+    """``theta3`` on the ``F2 = 0`` curve number ``branch`` (0 or 1), unwrapped.
+
+    Branch 0 passes through ``theta3 = 0`` at ``theta2 = +-pi/2``; branch 1 is
+    branch 0 shifted by ``pi``.
+
+    Parameters
+    ----------
+    m : Manipulator
+    theta2 : array_like
+        Values of ``theta2`` (radians).
+    branch : int
+        0 or 1.
+    """
+    _refuse_offset(m, "f2_theta3")
+    c2 = np.cos(theta2)
+    return np.arctan2(m.r2 * c2, 1.0 + m.d3 * c2) + branch * np.pi
+
+
+def _refuse_offset(m: Manipulator, name: str) -> None:
+    """Raise :class:`ValueError` for ``r3 != 0`` in a formula of the paper's family."""
+    if m.r3 != 0.0:
+        raise ValueError(f"{name} is a formula of the paper's family r3 = 0 (factors F1, F2); "
+                         f"{m!r} has r3 != 0: use cuspidal.singular.offset (the singular arcs)")
+
+
+def f1_theta3(m: Manipulator) -> np.ndarray:
+    """The values of ``theta3`` of the ``F1 = 0`` lines (empty if ``d4 < d3``).
+
+    Raises
+    ------
+    ValueError
+        If ``m.r3 != 0`` (no ``F1`` line then).
+    """
+    _refuse_offset(m, "f1_theta3")
+    if m.d4 < m.d3:
+        return np.empty(0)
+    if m.d4 == m.d3:
+        return np.array([np.pi])
+    a = np.arccos(-m.d3 / m.d4)
+    return np.array([a, -a])
+
+
+@dataclass(frozen=True)
+class SingularCurve:
+    """One closed singular curve on the torus ``(theta2, theta3)``.
+
+    Attributes
+    ----------
+    factor : str
+        ``'F1'`` or ``'F2'``; with an offset ``r3 != 0``, ``'arc'`` (a
+        :class:`cuspidal.singular.offset.SingularArc`) or ``'line'`` (the singular
+        line of the degenerate family ``d4^2 = d3^2 + r2^2``).
+    branch : int
+        Index of the curve within its factor.
+    theta : ndarray, shape (n, 2)
+        Unwrapped polyline ``(theta2, theta3)``, closed (last point = first
+        point plus a multiple of ``2 pi`` in each coordinate).
+    """
+
+    factor: str
+    branch: int
+    theta: np.ndarray
+
+    @property
+    def wrapped(self) -> np.ndarray:
+        """The polyline wrapped into the square ``[-pi, pi)^2``."""
+        return wrap(self.theta)
+
+    def segments(self) -> list[np.ndarray]:
+        """Pieces of the curve in the square ``[-pi, pi]^2``, cut at its sides.
+
+        Where the unwrapped polyline crosses a side of the square, the crossing
+        point is computed by linear interpolation and ends one piece and (on
+        the opposite side) starts the next, so that the plotted pieces reach
+        the sides, as in the paper's figures.
+        """
+        th = self.theta
+        pieces: list[np.ndarray] = []
+        cur = [th[0]]
+        shift = np.floor((th[0] + np.pi) / TWO_PI) * TWO_PI
+        for p, q in zip(th[:-1], th[1:]):
+            # boundary crossings of the segment p -> q, in order along it
+            events = []
+            for i in range(2):
+                lo = np.floor((p[i] - shift[i] + np.pi) / TWO_PI)
+                hi = np.floor((q[i] - shift[i] + np.pi) / TWO_PI)
+                for k in range(int(min(lo, hi)) + 1, int(max(lo, hi)) + 1):
+                    edge = -np.pi + k * TWO_PI + shift[i]
+                    events.append(((edge - p[i]) / (q[i] - p[i]), i, 1 if hi > lo else -1))
+            for f, i, direction in sorted(events):
+                x = p + f * (q - p)
+                cur.append(x)
+                pieces.append(np.array(cur) - shift)
+                shift = shift.copy()
+                shift[i] += direction * TWO_PI
+                cur = [x]
+            cur.append(q)
+        pieces.append(np.array(cur) - shift)
+        return [
+            np.clip(pc, -np.pi, np.pi)
+            for pc in pieces
+            if len(pc) > 1 and np.ptp(pc, axis=0).max() > 0
+        ]
+
+    @property
+    def jumps(self) -> tuple[int, int]:
+        """Signed numbers of jumps across the sides, ``(n2, n3)`` (Section 2.4)."""
+        return count_jumps(self.wrapped)
+
+
+def count_jumps(wrapped: np.ndarray) -> tuple[int, int]:
+    """Count the signed jumps of a closed polyline drawn in the square.
+
+    The paper's rule (Section 2.4): follow the curve; each time it jumps from
+    one side of the square to the opposite one, ``n_i`` increases or
+    decreases by one according to whether the jump goes from ``pi`` to
+    ``-pi`` or from ``-pi`` to ``pi``.  The polyline must be sampled finely
+    enough that a step of more than ``pi`` in a coordinate is a jump.
+
+    Examples
+    --------
+    A line along the ``theta2`` generator (the paper's L1):
+
+    >>> t = np.linspace(-np.pi, np.pi, 50)[:-1]
+    >>> count_jumps(np.column_stack([t, 0.3 + 0 * t]))
+    (1, 0)
+    """
+    w = np.asarray(wrapped, dtype=float)
+    closed = np.vstack([w, w[:1]])
+    d = np.diff(closed, axis=0)
+    n = [0, 0]
+    for i in range(2):
+        n[i] = int(np.sum(d[:, i] < -np.pi) - np.sum(d[:, i] > np.pi))
+    return (n[0], n[1])
+
+
+def homotopy_class(curves: Iterable[SingularCurve | np.ndarray]) -> str:
+    """The homotopy class ``n(n2, n3)`` of a set of singular loops (Section 2.4).
+
+    Each loop's jumps are normalised for orientation (first non-zero entry
+    positive).  Loops of different classes are joined by ``+``, e.g.
+    ``'1(0,0)+2(1,0)'``, as in the paper's list of eight classes.
+    """
+    counts: dict[tuple[int, int], int] = {}
+    for c in curves:
+        j = c.jumps if isinstance(c, SingularCurve) else count_jumps(c)
+        if j[0] < 0 or (j[0] == 0 and j[1] < 0):
+            j = (-j[0], -j[1])
+        counts[j] = counts.get(j, 0) + 1
+    return "+".join(f"{n}({j[0]},{j[1]})" for j, n in sorted(counts.items()))
+
+
+def _check_points(n: object) -> None:
+    if isinstance(n, (bool, np.bool_)) or not isinstance(n, (int, np.integer)) or n < 3:
+        raise ValueError(f"n must be an integer >= 3 (points per curve); got {n!r}")
+
+
+def singular_curves(m: Manipulator, n: int = 721) -> list[SingularCurve]:
+    """The singular curves of ``m`` on the torus, as closed polylines.
+
+    ``n`` points per curve over ``theta2 in [-pi, pi]``.  Returns the two
+    ``F2`` curves, then the ``F1`` lines (none if ``d4 < d3``).
+
+    With an offset ``r3 != 0``: one curve per arc of
+    :func:`cuspidal.singular.offset.singular_arcs` (factor ``'arc'``, ``n`` points
+    for odd ``n``: ``(n + 1) // 2`` per half), then the singular line of the
+    degenerate family ``d4^2 = d3^2 + r2^2`` if any (factor ``'line'``).
+
+    Parameters
+    ----------
+    m : Manipulator
+    n : int
+        Points per curve (>= 3).
+    """
+    check_manipulator(m)
+    _check_points(n)
+    if m.r3 != 0.0:
+        return _offset_curves(m, n)
+    th2 = np.linspace(-np.pi, np.pi, n)
+    curves = []
+    for k in (0, 1):
+        th3 = np.unwrap(f2_theta3(m, th2, k))
+        curves.append(SingularCurve("F2", k, np.column_stack([th2, th3])))
+    for k, a in enumerate(f1_theta3(m)):
+        curves.append(SingularCurve("F1", k, np.column_stack([th2, np.full(n, a)])))
+    return curves
+
+
+def _line_polyline(m: Manipulator, theta3: float, n: int) -> np.ndarray:
+    """The singular line ``theta3 = const`` as a closed polyline (``theta2`` once round)."""
+    psi = np.linspace(-np.pi, np.pi, n)
+    return np.column_stack([psi + offset_chart.arm_angle(m, theta3), np.full(n, theta3)])
+
+
+def _offset_curves(m: Manipulator, n: int) -> list[SingularCurve]:
+    half = (n + 1) // 2
+    curves = [SingularCurve("arc", k, offset.arc_polyline(m, arc, half))
+              for k, arc in enumerate(offset_arcs.singular_arcs(m))]
+    curves += [SingularCurve("line", k, _line_polyline(m, a, n))
+               for k, a in enumerate(offset_arcs.singular_line(m))]
+    return curves
+
+
+def f2_cos_theta2(m: Manipulator, theta3: float) -> float | None:
+    """``cos theta2`` of the point of the ``F2`` curves at height ``theta3``.
+
+    ``F2 = s3 + c2 (d3 s3 - r2 c3) = 0`` is linear in ``c2``:
+    ``cos theta2 = sin theta3 / (r2 cos theta3 - d3 sin theta3)``.  On an
+    ``F1`` line (``theta3 = +-arccos(-d3/d4)``) this is the crossing
+    condition of F1 and F2: they meet when the value is in ``[-1, 1]``.
+
+    Parameters
+    ----------
+    m : Manipulator
+    theta3 : float
+        A value of ``theta3`` (radians).
+
+    Returns
+    -------
+    float or None
+        None when the denominator vanishes (no point of F2 at that height).
+
+    Raises
+    ------
+    ValueError
+        If ``m.r3 != 0`` (see :func:`cuspidal.singular.offset.singular_cos_psi`).
+    """
+    _refuse_offset(m, "f2_cos_theta2")
+    den = m.r2 * np.cos(theta3) - m.d3 * np.sin(theta3)
+    if den == 0.0:
+        return None
+    return np.sin(theta3) / den
+
+
+def crossing_points(m: Manipulator) -> np.ndarray:
+    """Points of the torus where an ``F1`` line meets an ``F2`` curve.
+
+    At these points ``det J`` and its gradient vanish together, so the
+    manipulator is not generic (paper, condition (1)).  On the line
+    ``theta3 = a`` (``cos a = -d3/d4``) the ``F2`` equation reads
+    ``cos theta2 = sin a / (r2 cos a - d3 sin a)``.
+
+    With an offset ``r3 != 0`` there is no ``F1`` line; the points where the
+    singular set is not smooth (``det J`` and its gradient vanish) are the
+    folds of multiplicity >= 2 (an arc touching ``|g| = 1``, ``psi = 0`` or
+    ``pi``) and, on the degenerate family ``d4^2 = d3^2 + r2^2``, the points
+    where the singular line meets the arcs (:mod:`cuspidal.singular.offset`).
+
+    Returns
+    -------
+    ndarray, shape (n, 2)
+        ``(theta2, theta3)`` in ``[-pi, pi)``; empty when the manipulator has
+        no such point.  A tangency (``|cos theta2| = 1``) gives one point.
+    """
+    check_manipulator(m)
+    if m.r3 != 0.0:
+        return offset.crossing_points(m)
+    pts = []
+    for a in f1_theta3(m):
+        c2 = f2_cos_theta2(m, a)
+        if c2 is not None and abs(c2) <= 1.0:
+            t2 = np.arccos(c2)
+            for th2 in {t2, -t2}:
+                pts.append((float(wrap(th2)), float(wrap(a))))
+    return np.array(pts, dtype=float).reshape(-1, 2)
+
+
+def is_generic(m: Manipulator) -> bool:
+    """Whether the singularities are generic: no crossing and no double line.
+
+    Conditions (1) and (2) of the paper fail exactly at the crossing points of
+    :func:`crossing_points` and, for ``d4 = d3``, on the double line
+    ``theta3 = pi`` (where ``F1`` and its gradient vanish).  ``F2`` alone is
+    always regular: on ``F2 = 0``, ``dF2/dtheta3 = +-|(1 + d3 c2, r2 c2)|``.
+    With an offset ``r3 != 0``: no point of :func:`crossing_points`.
+    """
+    check_manipulator(m)
+    if m.r3 != 0.0:
+        return len(offset.crossing_points(m)) == 0
+    return m.d4 != m.d3 and len(crossing_points(m)) == 0
+
+
+# --- the critical-value curves in the section (rho, z) ----------------------
+
+def arc_point(m: Manipulator, theta2: ArrayLike, branch: int | np.ndarray):
+    """Image of the point of ``F2`` curve ``branch`` above ``theta2``.
+
+    Returns ``(rho, z, theta3)`` with ``z = -A sin theta2``.  For
+    ``theta2 in [0, pi]`` and both branches, ``(rho, |z|)`` sweeps the upper
+    half of the critical curves, each branch once.
+
+    Parameters
+    ----------
+    m : Manipulator
+    theta2 : array_like
+        Values of ``theta2`` (radians).
+    branch : int or ndarray of int
+        F2 branch (0 or 1), broadcast with ``theta2``.
+
+    Raises
+    ------
+    ValueError
+        If ``m.r3 != 0``: the arcs are then parametrised by ``theta3``
+        (:func:`cuspidal.singular.offset.arc_point`).
+    """
+    _refuse_offset(m, "arc_point")
+    th2 = np.asarray(theta2, dtype=float)
+    th3 = f2_theta3(m, th2, branch)
+    c2, s2 = np.cos(th2), np.sin(th2)
+    A = m.d3 + m.d4 * np.cos(th3)
+    B = m.r2 + m.d4 * np.sin(th3)
+    rho = np.hypot(1.0 + A * c2, B)
+    return rho, -A * s2, th3
+
+
+def critical_curves(m: Manipulator, n: int = 1441) -> list[np.ndarray]:
+    """The critical-value curves in the section, one closed polyline per branch.
+
+    Each is an array of shape (n, 2) of ``(rho, z)``, the image of an ``F2``
+    curve sampled over ``theta2 in [-pi, pi]``.  The ``F1`` lines have points
+    as images: see :func:`f1_points`.  With an offset ``r3 != 0``: the image
+    of each curve of :func:`singular_curves` (``n`` points for odd ``n``).
+
+    Parameters
+    ----------
+    m : Manipulator
+    n : int
+        Points per curve.
+    """
+    check_manipulator(m)
+    _check_points(n)
+    if m.r3 != 0.0:
+        return _offset_images(m, n)
+    th2 = np.linspace(-np.pi, np.pi, n)
+    out = []
+    for k in (0, 1):
+        rho, z, _ = arc_point(m, th2, k)
+        out.append(np.column_stack([rho, z]))
+    return out
+
+
+def _offset_images(m: Manipulator, n: int) -> list[np.ndarray]:
+    half = (n + 1) // 2
+    out = [offset.arc_image(m, arc, half) for arc in offset_arcs.singular_arcs(m)]
+    for a in offset_arcs.singular_line(m):
+        th = _line_polyline(m, a, n)
+        p = m.fk(np.column_stack([np.zeros(n), th]))
+        out.append(np.column_stack([np.hypot(p[:, 0], p[:, 1]), p[:, 2]]))
+    return out
+
+
+def f1_points(m: Manipulator) -> np.ndarray:
+    """Section points ``(rho, 0)`` onto which a whole ``F1`` line maps.
+
+    Parameters
+    ----------
+    m : Manipulator
+
+    Returns
+    -------
+    ndarray, shape (n, 2)
+        One point per F1 line (none if ``d4 < d3``, none with an offset
+        ``r3 != 0``: no line of the torus then maps to a point).
+    """
+    check_manipulator(m)
+    if m.r3 != 0.0:
+        return np.empty((0, 2))
+    a = f1_theta3(m)
+    B = m.r2 + m.d4 * np.sin(a)
+    return np.column_stack([np.hypot(1.0, B), np.zeros_like(B)])
