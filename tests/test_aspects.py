@@ -2,21 +2,21 @@ import numpy as np
 import pytest
 from scipy import ndimage
 
-from cuspidal import Manipulator, aspects, crossing_points, is_generic
+from cuspidal import Manipulator, aspects, is_generic, non_smooth_points
 
 
 def grid_components(m, n=1200, hole=0.0, samples=None, points=None):
     """Components of the torus minus {det J = 0}, from a sign grid with wrap.
 
     ``hole``: pixels closer than this to a crossing point (``points``, by
-    default :func:`crossing_points`) are removed, which cuts regions that
+    default :func:`non_smooth_points`) are removed, which cuts regions that
     touch only there (the strict definition).
     """
     th = np.linspace(-np.pi, np.pi, n, endpoint=False) + np.pi / n
     t2, t3 = np.meshgrid(th, th, indexing="ij")
     s = np.sign(m.det_jacobian(t2, t3))
     mask_keep = np.ones_like(s, dtype=bool)
-    for c2, c3 in (crossing_points(m) if points is None else points):
+    for c2, c3 in (non_smooth_points(m) if points is None else points):
         d2 = np.angle(np.exp(1j * (t2 - c2)))
         d3 = np.angle(np.exp(1j * (t3 - c3)))
         mask_keep &= np.hypot(d2, d3) > hole

@@ -9,7 +9,7 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
-from cuspidal import Manipulator, cad, crossing_points, is_generic
+from cuspidal import Manipulator, cad, is_generic, non_smooth_points
 from cuspidal.base import paths, tables, tolerances
 from cuspidal.cli.command import CELLS_COLUMNS
 from cuspidal.studies import cellsweep
@@ -150,7 +150,7 @@ def test_crossing_count_closed_form(d3, r2, d4):
     tangency = ("G0: d4 = d3", "CAD cusp_on_z0_minus", "CAD cusp_on_z0_plus")
     assume(min(dist[k] for k in tangency) >= 1e-6)
     m = Manipulator(d3, d4, r2)
-    assert n_crossings_predicted(d3, d4, r2) == len(crossing_points(m))
+    assert n_crossings_predicted(d3, d4, r2) == len(non_smooth_points(m))
     assert is_generic(m) == (n_crossings_predicted(d3, d4, r2) == 0 and d4 != d3)
 
 

@@ -196,7 +196,7 @@ def test_singular_line_of_the_degenerate_family_and_its_crossings():
     assert len(line) == 1
     t2 = np.linspace(-np.pi, np.pi, 50)
     assert np.max(np.abs(m.det_jacobian(t2, line[0]))) < 1e-12
-    cr = o.crossing_points(m)
+    cr = o.non_smooth_points(m)
     assert len(cr) == 2
     h = 1e-6
     for t2c, t3c in cr:
@@ -208,7 +208,7 @@ def test_singular_line_of_the_degenerate_family_and_its_crossings():
 
 def test_generic_examples_have_no_crossing():
     for m in EXAMPLES:
-        assert len(o.crossing_points(m)) == 0
+        assert len(o.non_smooth_points(m)) == 0
 
 
 def test_a_tangent_fold_is_a_crossing_point():

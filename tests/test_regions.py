@@ -82,7 +82,7 @@ def test_regions_validate_and_report():
 
 # --- the offset r3 != 0 -------------------------------------------------------------
 from cuspidal.workspace.float_pieces import monotone_pieces  # noqa: E402
-from cuspidal.workspace.offset_pieces import crossing_points, section_point  # noqa: E402
+from cuspidal.workspace.offset_pieces import piece_crossings, section_point  # noqa: E402
 
 from ._brute import torus_image  # noqa: E402
 
@@ -196,7 +196,7 @@ def test_offset_crossings_are_the_nodes():
     total = 0
     for _ in range(60):
         m = Manipulator(*rng.uniform(0.05, 2.5, 3), r3=float(rng.choice([0.05, 0.3, 1.0, -0.7])))
-        cp = crossing_points(m)
+        cp = piece_crossings(m)
         nodes = node_points(m)
         upper = nodes.points[nodes.points[:, 1] >= 0]
         assert len(cp) == len(upper), m
@@ -256,7 +256,7 @@ def test_offset_crossings_agree_with_the_closed_form_nodes(params):
 
     m = Manipulator(*params, r3=1.0)
     nz = np.unique(np.abs(node_points(m).z))
-    cz = np.array(sorted(crossing_points(m)[:, 1]))
+    cz = np.array(sorted(piece_crossings(m)[:, 1]))
     assert len(cz) == len(nz) >= 1
     assert_allclose(cz, nz, rtol=0, atol=1e-14)
 

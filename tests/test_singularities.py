@@ -5,10 +5,10 @@ from numpy.testing import assert_allclose
 from cuspidal import (
     Manipulator,
     critical_curves,
-    crossing_points,
     f1_points,
     homotopy_class,
     is_generic,
+    non_smooth_points,
     singular_curves,
 )
 from cuspidal.singular.singularities import count_jumps
@@ -59,7 +59,7 @@ def test_homotopy_of_generic_quaternary_examples():
 
 def test_crossing_points_are_non_generic_points():
     m = Manipulator(0.75, 0.85, 0.52)
-    pts = crossing_points(m)
+    pts = non_smooth_points(m)
     assert len(pts) == 2 and not is_generic(m)
     h = 1e-6
     for t2, t3 in pts:
@@ -128,7 +128,7 @@ def test_singular_curves_with_r3(m, cls):
     # the class of each loop, read from its own jumps (count_jumps), against the
     # sign changes of g at the folds of its arc
     assert homotopy_class(curves) == cls
-    assert is_generic(m) and len(crossing_points(m)) == 0
+    assert is_generic(m) and len(non_smooth_points(m)) == 0
     assert f1_points(m).shape == (0, 2)
     crit = critical_curves(m)
     assert len(crit) == len(curves) and all(c.shape == (1441, 2) for c in crit)
@@ -174,7 +174,7 @@ def test_r3_zero_singularities_are_unchanged():
         assert a.factor == b.factor and np.array_equal(a.theta, b.theta)
     for a, b in zip(critical_curves(m), critical_curves(m0)):
         assert np.array_equal(a, b)
-    assert np.array_equal(crossing_points(m), crossing_points(m0))
+    assert np.array_equal(non_smooth_points(m), non_smooth_points(m0))
     assert is_generic(m) == is_generic(m0) and np.array_equal(f1_points(m), f1_points(m0))
 
 
@@ -191,7 +191,7 @@ def test_non_generic_offset_manipulator():
     m = Manipulator(3, 5, 4, r3=1.0)
     curves = singular_curves(m)
     assert [c.factor for c in curves].count("line") == 1
-    assert not is_generic(m) and len(crossing_points(m)) == 2
+    assert not is_generic(m) and len(non_smooth_points(m)) == 2
     assert len(critical_curves(m)) == len(curves)
     # r3 = 0.05: the line is apart from the arcs
     assert is_generic(Manipulator(3, 5, 4, r3=0.05))

@@ -8,7 +8,6 @@ from cuspidal import (
     Manipulator,
     aspects,
     count_cusps,
-    crossing_points,
     cusp_points,
     det_jacobian,
     fk,
@@ -17,6 +16,7 @@ from cuspidal import (
     jacobian,
     n_ik,
     node_points,
+    non_smooth_points,
     singular_curves,
     workspace_regions,
 )
@@ -60,7 +60,7 @@ def test_positive_array_and_length():
     (cusp_points, ()),
     (aspects, ()),
     (is_generic, ()),
-    (crossing_points, ()),
+    (non_smooth_points, ()),
     (workspace_regions, ()),
 ])
 def test_public_functions_require_a_manipulator(fn, args):

@@ -24,10 +24,10 @@ from cuspidal.model.kinematics import (
 from cuspidal.singular.singularities import (
     SingularCurve,
     critical_curves,
-    crossing_points,
     f1_points,
     homotopy_class,
     is_generic,
+    non_smooth_points,
     singular_curves,
 )
 from cuspidal.workspace.regions import Regions, workspace_regions
@@ -47,7 +47,7 @@ __all__ = [
     "classify_many",
     "count_cusps",
     "critical_curves",
-    "crossing_points",
+    "non_smooth_points",
     "cusp_points",
     "det_jacobian",
     "f1_points",

@@ -48,10 +48,10 @@ from cuspidal.features import offset_features
 from cuspidal.model.ik import section_ik
 from cuspidal.model.kinematics import Manipulator, check_manipulator
 from cuspidal.singular.singularities import (
-    crossing_points,
     f1_theta3,
     f2_cos_theta2,
     f2_theta3,
+    non_smooth_points,
 )
 
 __all__ = ["Aspects", "aspects", "aspect_index", "solutions_per_aspect"]
@@ -131,7 +131,7 @@ def _follow_crossing(m: Manipulator, left: list[int], right: list[int], v: np.nd
 def _crossings(m: Manipulator) -> tuple[np.ndarray, bool]:
     """The crossing points of the F1 lines with the F2 curves, tangencies snapped.
 
-    As :func:`cuspidal.singular.singularities.crossing_points`, except where an F1
+    As :func:`cuspidal.singular.singularities.non_smooth_points`, except where an F1
     line is tangent to an F2 curve to rounding (``||cos theta2| - 1| <=
     TANGENCY_C2_TOL``, the surfaces ``cusp_on_z0_minus``/``cusp_on_z0_plus``):
     there the two crossings ``theta2 = +-arccos(c2)`` (or none, when rounding
@@ -260,7 +260,7 @@ def aspect_index(m: Manipulator, theta2: ArrayLike, theta3: ArrayLike) -> np.nda
     check_manipulator(m)
     if m.r3 != 0.0:
         return offset_features.aspect_index(m, theta2, theta3)
-    if m.d3 == m.d4 or len(crossing_points(m)):
+    if m.d3 == m.d4 or len(non_smooth_points(m)):
         raise ValueError(f"aspect_index needs a generic manipulator (no crossing of "
                          f"singular curves, d3 != d4); {m} is not generic")
     t2, t3 = np.broadcast_arrays(real_array("theta2", theta2), real_array("theta3", theta3))

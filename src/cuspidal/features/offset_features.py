@@ -166,7 +166,7 @@ def aspect_parts(m: Manipulator) -> tuple:
     n_merged = len({merged.find(x) for x in list(merged.parent)})
     samples = np.array(list(roots.values()), dtype=float).reshape(-1, 2)
     tangency = any(kind in ("touch", "point") for _, kind, _ in cuts)
-    return len(roots), n_merged, offset.crossing_points(m), samples, tangency
+    return len(roots), n_merged, offset.non_smooth_points(m), samples, tangency
 
 
 def aspect_index(m: Manipulator, theta2: ArrayLike, theta3: ArrayLike) -> np.ndarray:

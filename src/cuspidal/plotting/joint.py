@@ -11,7 +11,7 @@ from scipy import ndimage
 
 from cuspidal.base.numerics import UnionFind, wrap
 from cuspidal.model.kinematics import Manipulator
-from cuspidal.singular.singularities import crossing_points, f1_theta3
+from cuspidal.singular.singularities import f1_theta3, non_smooth_points
 
 from .style import (
     ASPECT_LABEL_GID,
@@ -91,7 +91,7 @@ _LABEL_Y_MAX = 0.93 * np.pi
 
 def _marker_points(m: Manipulator) -> np.ndarray:
     """The cusp configurations and crossing points of ``m`` (wrapped), shape (n, 2)."""
-    pts = [np.atleast_2d(crossing_points(m)).reshape(-1, 2)]
+    pts = [np.atleast_2d(non_smooth_points(m)).reshape(-1, 2)]
     cp = _computed(m, "cusps")
     if len(cp):
         pts.append(np.asarray(cp.theta)[:, 1:].reshape(-1, 2))
@@ -228,7 +228,7 @@ def plot_joint_space(m: Manipulator, ax: Axes | None = None, *, shade_aspects: b
         _shade_aspects(m, ax, n_grid, label_aspects)
     _draw_singular_curves(m, ax, handles)
     if mark_crossings:
-        cross = np.atleast_2d(crossing_points(m))
+        cross = np.atleast_2d(non_smooth_points(m))
         if cross.size:
             c = wrap(cross)
             # a crossing on the side theta = -pi is also on the opposite side

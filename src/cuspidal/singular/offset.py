@@ -81,7 +81,7 @@ __all__ = [
     "arc_polyline",
     "arc_image",
     "arc_breakpoints",
-    "crossing_points",
+    "non_smooth_points",
 ]
 
 
@@ -253,7 +253,7 @@ def _breakpoints(m: Manipulator) -> tuple[np.ndarray, ...]:
     return tuple(out)
 
 
-def crossing_points(m: Manipulator) -> np.ndarray:
+def non_smooth_points(m: Manipulator) -> np.ndarray:
     """Points of the torus where the singular set of ``m`` (``r3 != 0``) is not smooth.
 
     There ``det J = d4 F`` with ``F = A s3 + W cos psi D`` and its gradient

@@ -23,7 +23,7 @@ The images of the ``F2`` curves in the half-plane section
 With an offset ``r3 != 0`` the factor ``F1`` is gone and the singular set is
 made of the closed curves of :mod:`cuspidal.singular.offset` (factor ``'arc'``, and
 ``'line'`` on the degenerate family ``d4^2 = d3^2 + r2^2``):
-:func:`singular_curves`, :func:`critical_curves`, :func:`crossing_points`,
+:func:`singular_curves`, :func:`critical_curves`, :func:`non_smooth_points`,
 :func:`is_generic`, :func:`f1_points` and :func:`homotopy_class` handle it;
 the ``F1``/``F2`` formulas (:func:`f2_theta3`, :func:`f1_theta3`,
 :func:`f2_cos_theta2`, :func:`arc_point`) refuse it (their ``r3 != 0``
@@ -48,7 +48,7 @@ __all__ = [
     "f1_theta3",
     "f2_cos_theta2",
     "singular_curves",
-    "crossing_points",
+    "non_smooth_points",
     "is_generic",
     "arc_point",
     "critical_curves",
@@ -292,11 +292,12 @@ def f2_cos_theta2(m: Manipulator, theta3: float) -> float | None:
     return np.sin(theta3) / den
 
 
-def crossing_points(m: Manipulator) -> np.ndarray:
-    """Points of the torus where an ``F1`` line meets an ``F2`` curve.
+def non_smooth_points(m: Manipulator) -> np.ndarray:
+    """Points of the torus where the singular set is not smooth.
 
-    At these points ``det J`` and its gradient vanish together, so the
-    manipulator is not generic (paper, condition (1)).  On the line
+    There ``det J`` and its gradient vanish together, so the manipulator is
+    not generic (paper, condition (1)).  With ``r3 = 0`` they are the points
+    where an ``F1`` line meets an ``F2`` curve.  On the line
     ``theta3 = a`` (``cos a = -d3/d4``) the ``F2`` equation reads
     ``cos theta2 = sin a / (r2 cos a - d3 sin a)``.
 
@@ -314,7 +315,7 @@ def crossing_points(m: Manipulator) -> np.ndarray:
     """
     check_manipulator(m)
     if m.r3 != 0.0:
-        return offset.crossing_points(m)
+        return offset.non_smooth_points(m)
     pts = []
     for a in f1_theta3(m):
         c2 = f2_cos_theta2(m, a)
@@ -329,15 +330,15 @@ def is_generic(m: Manipulator) -> bool:
     """Whether the singularities are generic: no crossing and no double line.
 
     Conditions (1) and (2) of the paper fail exactly at the crossing points of
-    :func:`crossing_points` and, for ``d4 = d3``, on the double line
+    :func:`non_smooth_points` and, for ``d4 = d3``, on the double line
     ``theta3 = pi`` (where ``F1`` and its gradient vanish).  ``F2`` alone is
     always regular: on ``F2 = 0``, ``dF2/dtheta3 = +-|(1 + d3 c2, r2 c2)|``.
-    With an offset ``r3 != 0``: no point of :func:`crossing_points`.
+    With an offset ``r3 != 0``: no point of :func:`non_smooth_points`.
     """
     check_manipulator(m)
     if m.r3 != 0.0:
-        return len(offset.crossing_points(m)) == 0
-    return m.d4 != m.d3 and len(crossing_points(m)) == 0
+        return len(offset.non_smooth_points(m)) == 0
+    return m.d4 != m.d3 and len(non_smooth_points(m)) == 0
 
 
 # --- the critical-value curves in the section (rho, z) ----------------------

@@ -46,8 +46,8 @@ from cuspidal.model.kinematics import Manipulator
 from cuspidal.workspace.float_pieces import level_crossings, monotone_pieces
 from cuspidal.workspace.offset_pieces import (
     arcs,
-    crossing_points,
     fold_gap,
+    piece_crossings,
     section_point,
 )
 
@@ -106,7 +106,7 @@ def offset_events(m: Manipulator) -> tuple[str, ...]:
         out.append(FOLD_MERGE)
     pieces = monotone_pieces(m)
     height = max(1.0, max((p.zhi for p in pieces), default=1.0))
-    nodes = crossing_points(m)
+    nodes = piece_crossings(m)
     # a node on z = 0: two curves cross the axis at one point, i.e. the images of
     # two folds coincide (a node just above the axis is also looked at)
     ends = np.array([e for lo_hi in arcs(m) for e in lo_hi])

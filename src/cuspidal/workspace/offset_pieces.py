@@ -63,7 +63,7 @@ __all__ = [
     "monotone_pieces",
     "fold_gap",
     "crossing_levels",
-    "crossing_points",
+    "piece_crossings",
 ]
 
 #: Samples of one period for the discrete Fourier coefficients (exact for the
@@ -310,11 +310,11 @@ def _rho_at(m: Manipulator, a, b, inc, level) -> np.ndarray:
 
 def crossing_levels(m: Manipulator, pieces=None) -> list[float]:
     """Levels ``z`` where two pieces of :func:`monotone_pieces` cross (the nodes):
-    the second column of :func:`crossing_points`."""
-    return [float(v) for v in crossing_points(m, pieces)[:, 1]]
+    the second column of :func:`piece_crossings`."""
+    return [float(v) for v in piece_crossings(m, pieces)[:, 1]]
 
 
-def crossing_points(m: Manipulator, pieces=None) -> np.ndarray:
+def piece_crossings(m: Manipulator, pieces=None) -> np.ndarray:
     """Points ``(rho, z)``, ``z >= 0``, where two pieces of :func:`monotone_pieces` cross.
 
     Without ``pieces`` (those of :func:`monotone_pieces`) the result is cached
@@ -335,7 +335,7 @@ def _cached_crossings(m: Manipulator) -> np.ndarray:
 
 
 def _crossings(m: Manipulator, pieces) -> np.ndarray:
-    """:func:`crossing_points` computed.
+    """:func:`piece_crossings` computed.
 
     Every piece's ``rho`` is found on a grid of
     :data:`~cuspidal.base.tolerances.OFFSET_CROSSING_GRID` levels over the section's
