@@ -189,12 +189,11 @@ def fk(m: Manipulator, theta: ArrayLike) -> np.ndarray:
     A = m.d3 + m.d4 * np.cos(t3)
     B = m.r2 + m.d4 * np.sin(t3)
     c1, s1 = np.cos(t1), np.sin(t1)
-    if m.r3 == 0.0:
-        u = 1.0 + A * np.cos(t2)
-        z = -A * np.sin(t2)
-    else:
-        u = 1.0 + A * np.cos(t2) + m.r3 * np.sin(t2)
-        z = -A * np.sin(t2) + m.r3 * np.cos(t2)
+    c2, s2 = np.cos(t2), np.sin(t2)
+    # one formula for every r3: at r3 = 0 the terms r3 s2, r3 c2 are zeros,
+    # and the grouping keeps the r3 = 0 values bit for bit (signed zeros too)
+    u = 1.0 + A * c2 + m.r3 * s2
+    z = -(A * s2 - m.r3 * c2)
     return np.stack([c1 * u - s1 * B, s1 * u + c1 * B, z], axis=-1)
 
 
@@ -210,12 +209,8 @@ def jacobian(m: Manipulator, theta: ArrayLike) -> np.ndarray:
     c3, s3 = np.cos(t3), np.sin(t3)
     A = m.d3 + m.d4 * c3
     B = m.r2 + m.d4 * s3
-    if m.r3 == 0.0:
-        u = 1.0 + A * c2
-        du2, dz2 = -A * s2, -A * c2
-    else:
-        u = 1.0 + A * c2 + m.r3 * s2
-        du2, dz2 = -A * s2 + m.r3 * c2, -A * c2 - m.r3 * s2
+    u = 1.0 + A * c2 + m.r3 * s2  # one formula for every r3, as in fk
+    du2, dz2 = -(A * s2 - m.r3 * c2), -(A * c2 + m.r3 * s2)
     dA3, dB3 = -m.d4 * s3, m.d4 * c3
     J = np.empty(np.shape(t1) + (3, 3))
     J[..., 0, 0] = -s1 * u - c1 * B
@@ -322,9 +317,7 @@ def quartic_m(m: Manipulator, R: ArrayLike, Z: ArrayLike) -> tuple:
     R = np.asarray(R, dtype=float)
     Z = np.asarray(Z, dtype=float)
     d3, d4, r2 = m.d3, m.d4, m.r2
-    L = d3 * d3 + d4 * d4 + r2 * r2
-    if m.r3 != 0.0:
-        L = L + m.r3 * m.r3
+    L = d3 * d3 + d4 * d4 + r2 * r2 + m.r3 * m.r3
     m0, m1, m2, m3, m4, m5 = quartic_terms(d3, d4, r2, L, R, Z)
     return m0, m1, m2, m3 + 0.0 * R, m4 + 0.0 * R, m5 + 0.0 * R
 

@@ -139,9 +139,7 @@ class _Tracker:
         # the section points are taken at y = 0; theta0 may have any theta1: a
         # rotation about the z axis changes theta1 only, by this offset
         A0 = m.d3 + m.d4 * np.cos(t0[2])
-        u0 = 1.0 + A0 * np.cos(t0[1])
-        if m.r3 != 0.0:  # the arm-plane x of the offset: u = 1 + A c2 + r3 s2
-            u0 = u0 + m.r3 * np.sin(t0[1])
+        u0 = 1.0 + A0 * np.cos(t0[1]) + m.r3 * np.sin(t0[1])  # the arm-plane x
         self.offset = float(wrap(t0[0] + np.arctan2(m.r2 + m.d4 * np.sin(t0[2]), u0)))
         self.max, self.sep = 0.0, np.inf
 
