@@ -26,7 +26,7 @@ WITH_EXAMPLES = {
     "cuspidal.features.offset_features", "cuspidal.features.cusps", "cuspidal.model.ik",
     "cuspidal.features.nodes", "cuspidal.features.aspects", "cuspidal.workspace.regions",
     "cuspidal.classification.classify",
-    "cuspidal.criteria.closed_forms",
+    "cuspidal.criteria.closed_forms", "cuspidal.singular.torus_curves",
 }
 
 

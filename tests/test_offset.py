@@ -18,7 +18,7 @@ from cuspidal import Manipulator
 from cuspidal.model import offset_chart
 from cuspidal.singular import offset as o
 from cuspidal.singular import offset_arcs
-from cuspidal.singular.singularities import count_jumps
+from cuspidal.singular.torus_curves import count_jumps
 
 EXAMPLES = [
     Manipulator(2, 1.5, 1, r3=0.3),          # paper Figure 1, offset

@@ -11,7 +11,7 @@ from cuspidal import (
     non_smooth_points,
     singular_curves,
 )
-from cuspidal.singular.singularities import count_jumps
+from cuspidal.singular.torus_curves import count_jumps
 
 
 def test_singular_curves_are_singular():

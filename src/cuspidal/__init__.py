@@ -22,14 +22,13 @@ from cuspidal.model.kinematics import (
     quartic_coefficients,
 )
 from cuspidal.singular.singularities import (
-    SingularCurve,
     critical_curves,
     f1_points,
-    homotopy_class,
     is_generic,
     non_smooth_points,
     singular_curves,
 )
+from cuspidal.singular.torus_curves import SingularCurve, homotopy_class
 from cuspidal.workspace.regions import Regions, workspace_regions
 
 __version__: str = __import__("importlib.metadata").metadata.version("cuspidal")  # pyproject.toml

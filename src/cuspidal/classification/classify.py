@@ -30,7 +30,8 @@ from cuspidal.classification.result import Classification, UnresolvedError
 from cuspidal.features.aspects import aspects
 from cuspidal.features.cusps import count_cusps
 from cuspidal.model.kinematics import Manipulator
-from cuspidal.singular.singularities import homotopy_class, is_generic, singular_curves
+from cuspidal.singular.singularities import is_generic, singular_curves
+from cuspidal.singular.torus_curves import homotopy_class
 from cuspidal.workspace.precise_sweep import certified_cusp_count
 from cuspidal.workspace.regions import workspace_regions
 

@@ -24,26 +24,24 @@ With an offset ``r3 != 0`` the factor ``F1`` is gone and the singular set is
 made of the closed curves of :mod:`cuspidal.singular.offset` (factor ``'arc'``, and
 ``'line'`` on the degenerate family ``d4^2 = d3^2 + r2^2``):
 :func:`singular_curves`, :func:`critical_curves`, :func:`non_smooth_points`,
-:func:`is_generic`, :func:`f1_points` and :func:`homotopy_class` handle it;
+:func:`is_generic` and :func:`f1_points` handle it (the homotopy class is
+read from the curves by :func:`cuspidal.singular.torus_curves.homotopy_class`);
 the ``F1``/``F2`` formulas (:func:`f2_theta3`, :func:`f1_theta3`,
 :func:`f2_cos_theta2`, :func:`arc_point`) refuse it (their ``r3 != 0``
 counterparts are in :mod:`cuspidal.singular.offset`).
 """
 from __future__ import annotations
 
-from collections.abc import Iterable
-from dataclasses import dataclass
-
 import numpy as np
 from numpy.typing import ArrayLike
 
-from cuspidal.base.numerics import TWO_PI, wrap
+from cuspidal.base.numerics import wrap
 from cuspidal.model import offset_chart
 from cuspidal.model.kinematics import Manipulator, check_manipulator
 from cuspidal.singular import offset, offset_arcs
+from cuspidal.singular.torus_curves import SingularCurve
 
 __all__ = [
-    "SingularCurve",
     "f2_theta3",
     "f1_theta3",
     "f2_cos_theta2",
@@ -53,8 +51,6 @@ __all__ = [
     "arc_point",
     "critical_curves",
     "f1_points",
-    "count_jumps",
-    "homotopy_class",
 ]
 
 def f2_theta3(m: Manipulator, theta2: ArrayLike, branch: int = 0) -> np.ndarray:
@@ -86,10 +82,21 @@ def _refuse_offset(m: Manipulator, name: str) -> None:
 def f1_theta3(m: Manipulator) -> np.ndarray:
     """The values of ``theta3`` of the ``F1 = 0`` lines (empty if ``d4 < d3``).
 
+    ``d3 + d4 cos theta3 = 0``: ``theta3 = +-arccos(-d3/d4)``.
+
     Raises
     ------
     ValueError
         If ``m.r3 != 0`` (no ``F1`` line then).
+
+    Examples
+    --------
+    For ``d3 = 1, d4 = 2`` the lines are ``theta3 = +-2 pi / 3``:
+
+    >>> f1_theta3(Manipulator(1.0, 2.0, 0.5)) / np.pi
+    array([ 0.66666667, -0.66666667])
+    >>> f1_theta3(Manipulator(2.0, 1.5, 1.0)).size
+    0
     """
     _refuse_offset(m, "f1_theta3")
     if m.d4 < m.d3:
@@ -98,116 +105,6 @@ def f1_theta3(m: Manipulator) -> np.ndarray:
         return np.array([np.pi])
     a = np.arccos(-m.d3 / m.d4)
     return np.array([a, -a])
-
-
-@dataclass(frozen=True)
-class SingularCurve:
-    """One closed singular curve on the torus ``(theta2, theta3)``.
-
-    Attributes
-    ----------
-    factor : str
-        ``'F1'`` or ``'F2'``; with an offset ``r3 != 0``, ``'arc'`` (a
-        :class:`cuspidal.singular.offset.SingularArc`) or ``'line'`` (the singular
-        line of the degenerate family ``d4^2 = d3^2 + r2^2``).
-    branch : int
-        Index of the curve within its factor.
-    theta : ndarray, shape (n, 2)
-        Unwrapped polyline ``(theta2, theta3)``, closed (last point = first
-        point plus a multiple of ``2 pi`` in each coordinate).
-    """
-
-    factor: str
-    branch: int
-    theta: np.ndarray
-
-    @property
-    def wrapped(self) -> np.ndarray:
-        """The polyline wrapped into the square ``[-pi, pi)^2``."""
-        return wrap(self.theta)
-
-    def segments(self) -> list[np.ndarray]:
-        """Pieces of the curve in the square ``[-pi, pi]^2``, cut at its sides.
-
-        Where the unwrapped polyline crosses a side of the square, the crossing
-        point is computed by linear interpolation and ends one piece and (on
-        the opposite side) starts the next, so that the plotted pieces reach
-        the sides, as in the paper's figures.
-        """
-        th = self.theta
-        pieces: list[np.ndarray] = []
-        cur = [th[0]]
-        shift = np.floor((th[0] + np.pi) / TWO_PI) * TWO_PI
-        for p, q in zip(th[:-1], th[1:]):
-            # boundary crossings of the segment p -> q, in order along it
-            events = []
-            for i in range(2):
-                lo = np.floor((p[i] - shift[i] + np.pi) / TWO_PI)
-                hi = np.floor((q[i] - shift[i] + np.pi) / TWO_PI)
-                for k in range(int(min(lo, hi)) + 1, int(max(lo, hi)) + 1):
-                    edge = -np.pi + k * TWO_PI + shift[i]
-                    events.append(((edge - p[i]) / (q[i] - p[i]), i, 1 if hi > lo else -1))
-            for f, i, direction in sorted(events):
-                x = p + f * (q - p)
-                cur.append(x)
-                pieces.append(np.array(cur) - shift)
-                shift = shift.copy()
-                shift[i] += direction * TWO_PI
-                cur = [x]
-            cur.append(q)
-        pieces.append(np.array(cur) - shift)
-        return [
-            np.clip(pc, -np.pi, np.pi)
-            for pc in pieces
-            if len(pc) > 1 and np.ptp(pc, axis=0).max() > 0
-        ]
-
-    @property
-    def jumps(self) -> tuple[int, int]:
-        """Signed numbers of jumps across the sides, ``(n2, n3)`` (Section 2.4)."""
-        return count_jumps(self.wrapped)
-
-
-def count_jumps(wrapped: np.ndarray) -> tuple[int, int]:
-    """Count the signed jumps of a closed polyline drawn in the square.
-
-    The paper's rule (Section 2.4): follow the curve; each time it jumps from
-    one side of the square to the opposite one, ``n_i`` increases or
-    decreases by one according to whether the jump goes from ``pi`` to
-    ``-pi`` or from ``-pi`` to ``pi``.  The polyline must be sampled finely
-    enough that a step of more than ``pi`` in a coordinate is a jump.
-
-    Examples
-    --------
-    A line along the ``theta2`` generator (the paper's L1):
-
-    >>> t = np.linspace(-np.pi, np.pi, 50)[:-1]
-    >>> count_jumps(np.column_stack([t, 0.3 + 0 * t]))
-    (1, 0)
-    """
-    w = np.asarray(wrapped, dtype=float)
-    closed = np.vstack([w, w[:1]])
-    d = np.diff(closed, axis=0)
-    n = [0, 0]
-    for i in range(2):
-        n[i] = int(np.sum(d[:, i] < -np.pi) - np.sum(d[:, i] > np.pi))
-    return (n[0], n[1])
-
-
-def homotopy_class(curves: Iterable[SingularCurve | np.ndarray]) -> str:
-    """The homotopy class ``n(n2, n3)`` of a set of singular loops (Section 2.4).
-
-    Each loop's jumps are normalised for orientation (first non-zero entry
-    positive).  Loops of different classes are joined by ``+``, e.g.
-    ``'1(0,0)+2(1,0)'``, as in the paper's list of eight classes.
-    """
-    counts: dict[tuple[int, int], int] = {}
-    for c in curves:
-        j = c.jumps if isinstance(c, SingularCurve) else count_jumps(c)
-        if j[0] < 0 or (j[0] == 0 and j[1] < 0):
-            j = (-j[0], -j[1])
-        counts[j] = counts.get(j, 0) + 1
-    return "+".join(f"{n}({j[0]},{j[1]})" for j, n in sorted(counts.items()))
 
 
 def _check_points(n: object) -> None:
