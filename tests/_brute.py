@@ -245,7 +245,7 @@ def critical_curve_reversals(m, n: int = 2_000_001) -> int:
     ``theta2`` and counts the points where the direction turns back, away from
     the axis ``rho = 0`` (where ``rho = |.|`` folds the curve).
     """
-    from cuspidal.singular.singularities import arc_point
+    from cuspidal.singular.family import arc_point
 
     th2 = np.linspace(-np.pi, np.pi, n)
     total = 0

@@ -5,7 +5,7 @@ from numpy.testing import assert_allclose
 from cuspidal import Manipulator
 from cuspidal.features.nodes import node_points
 from cuspidal.model.kinematics import fk
-from cuspidal.singular.singularities import f2_theta3
+from cuspidal.singular.family import f2_theta3
 from cuspidal.workspace.float_pieces import Piece, abs_z, level_crossings, monotone_pieces, swap_levels
 
 CASES = [(2.0, 1.5, 1.0), (0.21, 0.05, 0.1), (1.36, 0.75, 0.35), (0.75, 0.85, 0.52), (1.11, 1.4, 0.13)]

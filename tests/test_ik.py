@@ -267,7 +267,7 @@ def test_near_the_singular_curves_ik_and_n_ik_agree_with_an_mpmath_count(delta, 
     the point falls outside the fold): ``ik`` and ``n_ik`` agree with each other
     and with an independent 60-digit count from the forward kinematics
     (``tests._brute.mp_count_ik``), and no near-coincident pair is merged."""
-    from cuspidal.singular.singularities import f2_theta3
+    from cuspidal.singular.family import f2_theta3
 
     from ._brute import mp_count_ik
 

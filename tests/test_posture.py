@@ -20,7 +20,7 @@ from cuspidal.motion.certify import (
 )
 from cuspidal.motion.lift import lift_section_path
 from cuspidal.motion.posture import cusp_circle, posture_change_path
-from cuspidal.singular.singularities import f2_theta3
+from cuspidal.singular.family import f2_theta3
 
 FIG1 = Manipulator(2.0, 1.5, 1.0)  # paper, Figure 1
 TABLE4A = Manipulator(0.21, 0.05, 0.1)  # paper, Table 4 (a): binary, non-cuspidal

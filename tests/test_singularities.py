@@ -102,12 +102,7 @@ def test_no_f1_lines_below_d3(d4):
 # --- the offset r3 != 0 ------------------------------------------------------
 
 from cuspidal.singular import offset_arcs  # noqa: E402
-from cuspidal.singular.singularities import (  # noqa: E402
-    arc_point,
-    f1_theta3,
-    f2_cos_theta2,
-    f2_theta3,
-)
+from cuspidal.singular.family import arc_point, f1_theta3, f2_cos_theta2, f2_theta3  # noqa: E402
 
 OFFSET_EXAMPLES = [
     (Manipulator(2, 1.5, 1, r3=0.3), "2(1,0)"),

@@ -47,12 +47,8 @@ from cuspidal.base.validation import real_array
 from cuspidal.features import offset_features
 from cuspidal.model.ik import section_ik
 from cuspidal.model.kinematics import Manipulator, check_manipulator
-from cuspidal.singular.singularities import (
-    f1_theta3,
-    f2_cos_theta2,
-    f2_theta3,
-    non_smooth_points,
-)
+from cuspidal.singular.family import f1_theta3, f2_cos_theta2, f2_theta3
+from cuspidal.singular.singularities import non_smooth_points
 
 __all__ = ["Aspects", "aspects", "aspect_index", "solutions_per_aspect"]
 

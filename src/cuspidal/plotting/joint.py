@@ -11,7 +11,8 @@ from scipy import ndimage
 
 from cuspidal.base.numerics import UnionFind, wrap
 from cuspidal.model.kinematics import Manipulator
-from cuspidal.singular.singularities import f1_theta3, non_smooth_points
+from cuspidal.singular.family import f1_theta3
+from cuspidal.singular.singularities import non_smooth_points
 
 from .style import (
     ASPECT_LABEL_GID,

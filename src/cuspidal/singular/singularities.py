@@ -1,110 +1,66 @@
-"""Singular curves on the joint torus and their images in the workspace.
+"""Singular curves on the joint torus and their images in the workspace, for
+every model.
 
-With ``c_i = cos(theta_i)`` and ``s_i = sin(theta_i)`` the Jacobian
-determinant factorises (see :func:`cuspidal.model.kinematics.det_jacobian`) as::
-
-    det J = d4 * F1(theta3) * F2(theta2, theta3)
-    F1 = d3 + d4 c3                       (end point on the axis of joint 2)
-    F2 = s3 + c2 (d3 s3 - r2 c3)
-
-* ``F2 = 0`` is always two disjoint closed curves, each a graph over
-  ``theta2``: ``theta3 = atan2(r2 c2, 1 + d3 c2) + k pi`` (``k = 0, 1``), since
-  the vector ``(1 + d3 c2, r2 c2)`` never vanishes for ``r2 > 0``.  Both wind
-  once along the ``theta2`` generator: homotopy class ``(1, 0)``.
-* ``F1 = 0`` is empty for ``d4 < d3``, the double line ``theta3 = pi`` for
-  ``d4 = d3`` and the two lines ``theta3 = +-arccos(-d3/d4)`` for ``d4 > d3``.
-  Each such line maps to a single point of the section (the end point lies on
-  the axis of joint 2, so ``theta2`` does not move it).
-
-The images of the ``F2`` curves in the half-plane section
-``(rho, z) = (sqrt(x^2 + y^2), z)`` are the critical-value curves.  On them
-``cos theta2 = -s3 / (d3 s3 - r2 c3)``.
-
-With an offset ``r3 != 0`` the factor ``F1`` is gone and the singular set is
-made of the closed curves of :mod:`cuspidal.singular.offset` (factor ``'arc'``, and
-``'line'`` on the degenerate family ``d4^2 = d3^2 + r2^2``):
-:func:`singular_curves`, :func:`critical_curves`, :func:`non_smooth_points`,
-:func:`is_generic` and :func:`f1_points` handle it (the homotopy class is
-read from the curves by :func:`cuspidal.singular.torus_curves.homotopy_class`);
-the ``F1``/``F2`` formulas (:func:`f2_theta3`, :func:`f1_theta3`,
-:func:`f2_cos_theta2`, :func:`arc_point`) refuse it (their ``r3 != 0``
-counterparts are in :mod:`cuspidal.singular.offset`).
+The singular set of a manipulator (``det J = 0``, paper Section 2) is a set
+of closed curves on the torus ``(theta2, theta3)``; their images in the
+half-plane section ``(rho, z) = (sqrt(x^2 + y^2), z)`` are the critical-value
+curves.  What a model must provide is :class:`SingularSetModel`; the models
+are :mod:`cuspidal.singular.family` (the paper's ``r3 = 0``: two ``F2``
+curves and up to two ``F1`` lines, ``det J = d4 F1 F2``) and
+:mod:`cuspidal.singular.offset_set` (``r3 != 0``: arcs between folds, and a
+singular line on ``d4^2 = d3^2 + r2^2``).  The functions below check their
+arguments and call the model of :func:`cuspidal.model.choice.model_of`.
 """
 from __future__ import annotations
 
-import numpy as np
-from numpy.typing import ArrayLike
+from typing import Protocol
 
-from cuspidal.base.numerics import wrap
-from cuspidal.model import offset_chart
+import numpy as np
+
+from cuspidal.model.choice import Model, model_of
 from cuspidal.model.kinematics import Manipulator, check_manipulator
-from cuspidal.singular import offset, offset_arcs
+from cuspidal.singular import family, offset_set
 from cuspidal.singular.torus_curves import SingularCurve
 
 __all__ = [
-    "f2_theta3",
-    "f1_theta3",
-    "f2_cos_theta2",
+    "SingularSetModel",
+    "singular_set",
     "singular_curves",
     "non_smooth_points",
     "is_generic",
-    "arc_point",
     "critical_curves",
     "f1_points",
 ]
 
-def f2_theta3(m: Manipulator, theta2: ArrayLike, branch: int = 0) -> np.ndarray:
-    """``theta3`` on the ``F2 = 0`` curve number ``branch`` (0 or 1), unwrapped.
 
-    Branch 0 passes through ``theta3 = 0`` at ``theta2 = +-pi/2``; branch 1 is
-    branch 0 shifted by ``pi``.
+class SingularSetModel(Protocol):
+    """What a model of the singular set provides (a module, or any object with
+    these functions); ``m`` is a checked manipulator of the model and ``n >= 3``."""
 
-    Parameters
-    ----------
-    m : Manipulator
-    theta2 : array_like
-        Values of ``theta2`` (radians).
-    branch : int
-        0 or 1.
-    """
-    _refuse_offset(m, "f2_theta3")
-    c2 = np.cos(theta2)
-    return np.arctan2(m.r2 * c2, 1.0 + m.d3 * c2) + branch * np.pi
+    def curves(self, m: Manipulator, n: int) -> list[SingularCurve]:
+        """The singular curves on the torus, closed polylines of about ``n`` points."""
 
+    def images(self, m: Manipulator, n: int) -> list[np.ndarray]:
+        """The images of the curves that do not map to a point, ``(rho, z)`` polylines."""
 
-def _refuse_offset(m: Manipulator, name: str) -> None:
-    """Raise :class:`ValueError` for ``r3 != 0`` in a formula of the paper's family."""
-    if m.r3 != 0.0:
-        raise ValueError(f"{name} is a formula of the paper's family r3 = 0 (factors F1, F2); "
-                         f"{m!r} has r3 != 0: use cuspidal.singular.offset (the singular arcs)")
+    def point_images(self, m: Manipulator) -> np.ndarray:
+        """The section points ``(rho, z)`` onto which a whole curve maps, shape (k, 2)."""
+
+    def non_smooth_points(self, m: Manipulator) -> np.ndarray:
+        """The points ``(theta2, theta3)`` where ``det J`` and its gradient vanish."""
+
+    def is_generic(self, m: Manipulator) -> bool:
+        """Whether conditions (1) and (2) of the paper hold everywhere."""
 
 
-def f1_theta3(m: Manipulator) -> np.ndarray:
-    """The values of ``theta3`` of the ``F1 = 0`` lines (empty if ``d4 < d3``).
+#: The model of the singular set for each model of the library.
+MODELS: dict[Model, SingularSetModel] = {Model.FAMILY: family, Model.OFFSET: offset_set}
 
-    ``d3 + d4 cos theta3 = 0``: ``theta3 = +-arccos(-d3/d4)``.
 
-    Raises
-    ------
-    ValueError
-        If ``m.r3 != 0`` (no ``F1`` line then).
-
-    Examples
-    --------
-    For ``d3 = 1, d4 = 2`` the lines are ``theta3 = +-2 pi / 3``:
-
-    >>> f1_theta3(Manipulator(1.0, 2.0, 0.5)) / np.pi
-    array([ 0.66666667, -0.66666667])
-    >>> f1_theta3(Manipulator(2.0, 1.5, 1.0)).size
-    0
-    """
-    _refuse_offset(m, "f1_theta3")
-    if m.d4 < m.d3:
-        return np.empty(0)
-    if m.d4 == m.d3:
-        return np.array([np.pi])
-    a = np.arccos(-m.d3 / m.d4)
-    return np.array([a, -a])
+def singular_set(m: Manipulator) -> SingularSetModel:
+    """The model of the singular set of ``m`` (checked)."""
+    check_manipulator(m)
+    return MODELS[model_of(m)]
 
 
 def _check_points(n: object) -> None:
@@ -115,78 +71,31 @@ def _check_points(n: object) -> None:
 def singular_curves(m: Manipulator, n: int = 721) -> list[SingularCurve]:
     """The singular curves of ``m`` on the torus, as closed polylines.
 
-    ``n`` points per curve over ``theta2 in [-pi, pi]``.  Returns the two
-    ``F2`` curves, then the ``F1`` lines (none if ``d4 < d3``).
-
-    With an offset ``r3 != 0``: one curve per arc of
-    :func:`cuspidal.singular.offset.singular_arcs` (factor ``'arc'``, ``n`` points
-    for odd ``n``: ``(n + 1) // 2`` per half), then the singular line of the
-    degenerate family ``d4^2 = d3^2 + r2^2`` if any (factor ``'line'``).
+    ``r3 = 0``: ``n`` points per curve over ``theta2 in [-pi, pi]``, the two
+    ``F2`` curves, then the ``F1`` lines (none if ``d4 < d3``).  With an offset
+    ``r3 != 0``: one curve per arc of
+    :func:`cuspidal.singular.offset_arcs.singular_arcs` (factor ``'arc'``,
+    ``n`` points for odd ``n``: ``(n + 1) // 2`` per half), then the singular
+    line of the degenerate family ``d4^2 = d3^2 + r2^2`` if any (factor
+    ``'line'``).
 
     Parameters
     ----------
     m : Manipulator
     n : int
         Points per curve (>= 3).
+
+    Examples
+    --------
+    The manipulator of the paper's Figure 1 has two ``F2`` curves and the two
+    ``F1`` lines ``theta3 = +-2 pi / 3``:
+
+    >>> [(c.factor, c.branch) for c in singular_curves(Manipulator(1.0, 2.0, 0.5))]
+    [('F2', 0), ('F2', 1), ('F1', 0), ('F1', 1)]
     """
-    check_manipulator(m)
+    model = singular_set(m)
     _check_points(n)
-    if m.r3 != 0.0:
-        return _offset_curves(m, n)
-    th2 = np.linspace(-np.pi, np.pi, n)
-    curves = []
-    for k in (0, 1):
-        th3 = np.unwrap(f2_theta3(m, th2, k))
-        curves.append(SingularCurve("F2", k, np.column_stack([th2, th3])))
-    for k, a in enumerate(f1_theta3(m)):
-        curves.append(SingularCurve("F1", k, np.column_stack([th2, np.full(n, a)])))
-    return curves
-
-
-def _line_polyline(m: Manipulator, theta3: float, n: int) -> np.ndarray:
-    """The singular line ``theta3 = const`` as a closed polyline (``theta2`` once round)."""
-    psi = np.linspace(-np.pi, np.pi, n)
-    return np.column_stack([psi + offset_chart.arm_angle(m, theta3), np.full(n, theta3)])
-
-
-def _offset_curves(m: Manipulator, n: int) -> list[SingularCurve]:
-    half = (n + 1) // 2
-    curves = [SingularCurve("arc", k, offset.arc_polyline(m, arc, half))
-              for k, arc in enumerate(offset_arcs.singular_arcs(m))]
-    curves += [SingularCurve("line", k, _line_polyline(m, a, n))
-               for k, a in enumerate(offset_arcs.singular_line(m))]
-    return curves
-
-
-def f2_cos_theta2(m: Manipulator, theta3: float) -> float | None:
-    """``cos theta2`` of the point of the ``F2`` curves at height ``theta3``.
-
-    ``F2 = s3 + c2 (d3 s3 - r2 c3) = 0`` is linear in ``c2``:
-    ``cos theta2 = sin theta3 / (r2 cos theta3 - d3 sin theta3)``.  On an
-    ``F1`` line (``theta3 = +-arccos(-d3/d4)``) this is the crossing
-    condition of F1 and F2: they meet when the value is in ``[-1, 1]``.
-
-    Parameters
-    ----------
-    m : Manipulator
-    theta3 : float
-        A value of ``theta3`` (radians).
-
-    Returns
-    -------
-    float or None
-        None when the denominator vanishes (no point of F2 at that height).
-
-    Raises
-    ------
-    ValueError
-        If ``m.r3 != 0`` (see :func:`cuspidal.singular.offset.singular_cos_psi`).
-    """
-    _refuse_offset(m, "f2_cos_theta2")
-    den = m.r2 * np.cos(theta3) - m.d3 * np.sin(theta3)
-    if den == 0.0:
-        return None
-    return np.sin(theta3) / den
+    return model.curves(m, n)
 
 
 def non_smooth_points(m: Manipulator) -> np.ndarray:
@@ -194,89 +103,35 @@ def non_smooth_points(m: Manipulator) -> np.ndarray:
 
     There ``det J`` and its gradient vanish together, so the manipulator is
     not generic (paper, condition (1)).  With ``r3 = 0`` they are the points
-    where an ``F1`` line meets an ``F2`` curve.  On the line
-    ``theta3 = a`` (``cos a = -d3/d4``) the ``F2`` equation reads
-    ``cos theta2 = sin a / (r2 cos a - d3 sin a)``.
-
-    With an offset ``r3 != 0`` there is no ``F1`` line; the points where the
-    singular set is not smooth (``det J`` and its gradient vanish) are the
-    folds of multiplicity >= 2 (an arc touching ``|g| = 1``, ``psi = 0`` or
-    ``pi``) and, on the degenerate family ``d4^2 = d3^2 + r2^2``, the points
-    where the singular line meets the arcs (:mod:`cuspidal.singular.offset`).
+    where an ``F1`` line meets an ``F2`` curve
+    (:func:`cuspidal.singular.family.non_smooth_points`); with an offset, the
+    double folds and the points where the singular line meets the arcs
+    (:func:`cuspidal.singular.offset.non_smooth_points`).
 
     Returns
     -------
     ndarray, shape (n, 2)
         ``(theta2, theta3)`` in ``[-pi, pi)``; empty when the manipulator has
-        no such point.  A tangency (``|cos theta2| = 1``) gives one point.
+        no such point.  A tangency gives one point.
     """
-    check_manipulator(m)
-    if m.r3 != 0.0:
-        return offset.non_smooth_points(m)
-    pts = []
-    for a in f1_theta3(m):
-        c2 = f2_cos_theta2(m, a)
-        if c2 is not None and abs(c2) <= 1.0:
-            t2 = np.arccos(c2)
-            for th2 in {t2, -t2}:
-                pts.append((float(wrap(th2)), float(wrap(a))))
-    return np.array(pts, dtype=float).reshape(-1, 2)
+    return singular_set(m).non_smooth_points(m)
 
 
 def is_generic(m: Manipulator) -> bool:
-    """Whether the singularities are generic: no crossing and no double line.
+    """Whether the singularities are generic (conditions (1) and (2) of the paper).
 
-    Conditions (1) and (2) of the paper fail exactly at the crossing points of
-    :func:`non_smooth_points` and, for ``d4 = d3``, on the double line
-    ``theta3 = pi`` (where ``F1`` and its gradient vanish).  ``F2`` alone is
-    always regular: on ``F2 = 0``, ``dF2/dtheta3 = +-|(1 + d3 c2, r2 c2)|``.
-    With an offset ``r3 != 0``: no point of :func:`non_smooth_points`.
+    ``r3 = 0``: no crossing of ``F1`` and ``F2`` and no double line
+    (``d4 != d3``); with an offset: no point of :func:`non_smooth_points`.
     """
-    check_manipulator(m)
-    if m.r3 != 0.0:
-        return len(offset.non_smooth_points(m)) == 0
-    return m.d4 != m.d3 and len(non_smooth_points(m)) == 0
-
-
-# --- the critical-value curves in the section (rho, z) ----------------------
-
-def arc_point(m: Manipulator, theta2: ArrayLike, branch: int | np.ndarray):
-    """Image of the point of ``F2`` curve ``branch`` above ``theta2``.
-
-    Returns ``(rho, z, theta3)`` with ``z = -A sin theta2``.  For
-    ``theta2 in [0, pi]`` and both branches, ``(rho, |z|)`` sweeps the upper
-    half of the critical curves, each branch once.
-
-    Parameters
-    ----------
-    m : Manipulator
-    theta2 : array_like
-        Values of ``theta2`` (radians).
-    branch : int or ndarray of int
-        F2 branch (0 or 1), broadcast with ``theta2``.
-
-    Raises
-    ------
-    ValueError
-        If ``m.r3 != 0``: the arcs are then parametrised by ``theta3``
-        (:func:`cuspidal.singular.offset.arc_point`).
-    """
-    _refuse_offset(m, "arc_point")
-    th2 = np.asarray(theta2, dtype=float)
-    th3 = f2_theta3(m, th2, branch)
-    c2, s2 = np.cos(th2), np.sin(th2)
-    A = m.d3 + m.d4 * np.cos(th3)
-    B = m.r2 + m.d4 * np.sin(th3)
-    rho = np.hypot(1.0 + A * c2, B)
-    return rho, -A * s2, th3
+    return bool(singular_set(m).is_generic(m))
 
 
 def critical_curves(m: Manipulator, n: int = 1441) -> list[np.ndarray]:
-    """The critical-value curves in the section, one closed polyline per branch.
+    """The critical-value curves in the section, one closed polyline per curve.
 
-    Each is an array of shape (n, 2) of ``(rho, z)``, the image of an ``F2``
-    curve sampled over ``theta2 in [-pi, pi]``.  The ``F1`` lines have points
-    as images: see :func:`f1_points`.  With an offset ``r3 != 0``: the image
+    Each is an array of shape (n, 2) of ``(rho, z)``: with ``r3 = 0`` the image
+    of an ``F2`` curve sampled over ``theta2 in [-pi, pi]`` (the ``F1`` lines
+    have points as images: see :func:`f1_points`); with an offset, the image
     of each curve of :func:`singular_curves` (``n`` points for odd ``n``).
 
     Parameters
@@ -285,44 +140,18 @@ def critical_curves(m: Manipulator, n: int = 1441) -> list[np.ndarray]:
     n : int
         Points per curve.
     """
-    check_manipulator(m)
+    model = singular_set(m)
     _check_points(n)
-    if m.r3 != 0.0:
-        return _offset_images(m, n)
-    th2 = np.linspace(-np.pi, np.pi, n)
-    out = []
-    for k in (0, 1):
-        rho, z, _ = arc_point(m, th2, k)
-        out.append(np.column_stack([rho, z]))
-    return out
-
-
-def _offset_images(m: Manipulator, n: int) -> list[np.ndarray]:
-    half = (n + 1) // 2
-    out = [offset.arc_image(m, arc, half) for arc in offset_arcs.singular_arcs(m)]
-    for a in offset_arcs.singular_line(m):
-        th = _line_polyline(m, a, n)
-        p = m.fk(np.column_stack([np.zeros(n), th]))
-        out.append(np.column_stack([np.hypot(p[:, 0], p[:, 1]), p[:, 2]]))
-    return out
+    return model.images(m, n)
 
 
 def f1_points(m: Manipulator) -> np.ndarray:
-    """Section points ``(rho, 0)`` onto which a whole ``F1`` line maps.
-
-    Parameters
-    ----------
-    m : Manipulator
+    """Section points ``(rho, 0)`` onto which a whole singular curve maps.
 
     Returns
     -------
     ndarray, shape (n, 2)
-        One point per F1 line (none if ``d4 < d3``, none with an offset
+        One point per ``F1`` line (none if ``d4 < d3``, none with an offset
         ``r3 != 0``: no line of the torus then maps to a point).
     """
-    check_manipulator(m)
-    if m.r3 != 0.0:
-        return np.empty((0, 2))
-    a = f1_theta3(m)
-    B = m.r2 + m.d4 * np.sin(a)
-    return np.column_stack([np.hypot(1.0, B), np.zeros_like(B)])
+    return singular_set(m).point_images(m)

@@ -24,7 +24,7 @@ from cuspidal.base.tolerances import (
 )
 from cuspidal.features.cusps import cusp_points
 from cuspidal.model.kinematics import Manipulator
-from cuspidal.singular.singularities import arc_point, f2_cos_theta2, f2_theta3
+from cuspidal.singular.family import arc_point, f2_cos_theta2, f2_theta3
 from cuspidal.workspace import offset_pieces
 
 __all__ = ["Piece", "abs_z", "breakpoints", "monotone_pieces", "bisect_crossings", "level_crossings",
@@ -120,7 +120,7 @@ def _height(m: Manipulator, branch: np.ndarray):
     """``(theta, buffers) -> |z|`` along the pieces of ``branch`` (an array), as :func:`abs_z` computes it.
 
     The predicate of the bisections: only ``|z|``, with the operations of
-    :func:`cuspidal.singular.singularities.arc_point` (r3 = 0: ``|-A sin theta2|``,
+    :func:`cuspidal.singular.family.arc_point` (r3 = 0: ``|-A sin theta2|``,
     ``A = d3 + d4 cos theta3``, ``theta3`` of ``f2_theta3``, in place in the
     three buffers) or :func:`cuspidal.workspace.offset_pieces.section_height` (r3 != 0),
     so the values are those of :func:`abs_z` to the bit.
