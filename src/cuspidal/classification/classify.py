@@ -7,6 +7,7 @@ names are re-exported here.
 """
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import replace
 
 import numpy as np
@@ -29,6 +30,7 @@ from cuspidal.classification.degeneracy import _disc_s as _disc_s  # test_surfac
 from cuspidal.classification.result import Classification, UnresolvedError
 from cuspidal.features.aspects import aspects
 from cuspidal.features.cusps import count_cusps
+from cuspidal.model.choice import Model, model_of
 from cuspidal.model.kinematics import Manipulator
 from cuspidal.singular.singularities import is_generic, singular_curves
 from cuspidal.singular.torus_curves import homotopy_class
@@ -103,9 +105,18 @@ def classify(m: Manipulator | tuple) -> Classification:
         m = Manipulator(*m)
     for name in ("d3", "d4", "r2"):
         check_supported(name, getattr(m, name))
-    if m.r3 != 0.0:
-        check_offset_supported(m.r3)
-        return classify_offset(m)
+    return CLASSIFIERS[model_of(m)](m)
+
+
+def _classify_offset(m: Manipulator) -> Classification:
+    """:func:`classify` with an offset ``r3 != 0`` in the supported range."""
+    check_offset_supported(m.r3)
+    return classify_offset(m)
+
+
+def _classify_family(m: Manipulator) -> Classification:
+    """:func:`classify` for the paper's family ``r3 = 0``, with the classifications on
+    both sides of a surface it lies on."""
     try:
         c = _classify_point(m)
     except UnresolvedError as exc:
@@ -185,3 +196,10 @@ def _classify_point(m: Manipulator) -> Classification:
     homotopy = homotopy_class(singular_curves(m)) if generic and regions.n_ik_max == 4 else None
     return Classification.from_parts(m, n_cusps=n_cusps, regions=regions, asp=asp, generic=generic,
                                      homotopy=homotopy, surfaces_on=on)
+
+
+#: The classification of one manipulator for each model of the library.
+CLASSIFIERS: dict[Model, Callable[[Manipulator], Classification]] = {
+    Model.FAMILY: _classify_family,
+    Model.OFFSET: _classify_offset,
+}

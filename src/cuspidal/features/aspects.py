@@ -36,6 +36,7 @@ Analysis chapter compares both counts with its tables.
 """
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -45,6 +46,7 @@ from cuspidal.base.numerics import TWO_PI, UnionFind, wrap
 from cuspidal.base.tolerances import CROSSING_DECIMALS, PINCH_TOL, TANGENCY_C2_TOL
 from cuspidal.base.validation import real_array
 from cuspidal.features import offset_features
+from cuspidal.model.choice import Model, model_of
 from cuspidal.model.ik import section_ik
 from cuspidal.model.kinematics import Manipulator, check_manipulator
 from cuspidal.singular.family import f1_theta3, f2_cos_theta2, f2_theta3
@@ -175,8 +177,16 @@ def aspects(m: Manipulator) -> Aspects:
         If the singular curves cannot be followed across a crossing.
     """
     check_manipulator(m)
-    if m.r3 != 0.0:
-        return Aspects(*offset_features.aspect_parts(m))
+    return MODELS[model_of(m)].aspects(m)
+
+
+def _offset_aspects(m: Manipulator) -> Aspects:
+    """:func:`aspects` with an offset ``r3 != 0`` (:mod:`cuspidal.features.offset_features`)."""
+    return Aspects(*offset_features.aspect_parts(m))
+
+
+def _family_aspects(m: Manipulator) -> Aspects:
+    """:func:`aspects` for the paper's family ``r3 = 0``."""
     ncurves = 2 + len(f1_theta3(m))
     cross, snapped = _crossings(m)
     if len(cross) == 0:
@@ -254,8 +264,11 @@ def aspect_index(m: Manipulator, theta2: ArrayLike, theta3: ArrayLike) -> np.nda
         ``d3 = d4``): its aspects are not bands.
     """
     check_manipulator(m)
-    if m.r3 != 0.0:
-        return offset_features.aspect_index(m, theta2, theta3)
+    return MODELS[model_of(m)].index(m, theta2, theta3)
+
+
+def _family_aspect_index(m: Manipulator, theta2: ArrayLike, theta3: ArrayLike) -> np.ndarray:
+    """:func:`aspect_index` for the paper's family ``r3 = 0``."""
     if m.d3 == m.d4 or len(non_smooth_points(m)):
         raise ValueError(f"aspect_index needs a generic manipulator (no crossing of "
                          f"singular curves, d3 != d4); {m} is not generic")
@@ -284,8 +297,11 @@ def solutions_per_aspect(m: Manipulator, points: ArrayLike) -> np.ndarray:
         :func:`aspect_index`.
     """
     check_manipulator(m)
-    if m.r3 != 0.0:
-        return offset_features.solutions_per_aspect(m, points)
+    return MODELS[model_of(m)].solutions(m, points)
+
+
+def _family_solutions_per_aspect(m: Manipulator, points: ArrayLike) -> np.ndarray:
+    """:func:`solutions_per_aspect` for the paper's family ``r3 = 0``."""
     p = real_array("points", points, "points (x, y, z) of finite reals")
     single = p.ndim == 1
     p = np.atleast_2d(p)
@@ -299,3 +315,22 @@ def solutions_per_aspect(m: Manipulator, points: ArrayLike) -> np.ndarray:
     for k in range(ncurves):
         out[:, k] = np.sum(ok & (lab == k), axis=1)
     return out[0] if single else out
+
+
+@dataclass(frozen=True)
+class AspectModel:
+    """What a model provides for the aspects: the aspects of the torus, the label of the
+    aspect of configurations, and the number of IK solutions of points in each aspect."""
+
+    aspects: Callable
+    index: Callable
+    solutions: Callable
+
+
+#: The implementation of :class:`AspectModel` for each model of the library.
+MODELS: dict[Model, AspectModel] = {
+    Model.FAMILY: AspectModel(_family_aspects, _family_aspect_index, _family_solutions_per_aspect),
+    Model.OFFSET: AspectModel(
+        _offset_aspects, offset_features.aspect_index, offset_features.solutions_per_aspect
+    ),
+}

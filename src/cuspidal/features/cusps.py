@@ -42,6 +42,7 @@ The nodes are in :mod:`cuspidal.features.nodes`.
 """
 from __future__ import annotations
 
+from collections.abc import Callable
 from functools import lru_cache
 
 import numpy as np
@@ -58,6 +59,7 @@ from cuspidal.features.sextic import (
     _sextic_roots,
     cusp_sextic,
 )
+from cuspidal.model.choice import Model, model_of
 from cuspidal.model.kinematics import Manipulator, check_manipulator, fk
 
 __all__ = ["count_cusps", "cusp_points"]
@@ -238,7 +240,7 @@ def cusp_points(m: Manipulator) -> CuspPoints:
 def _cached_cusp_points(m: Manipulator) -> CuspPoints:
     """:func:`cusp_points`, computed once per manipulator (read-only arrays):
     the sweep, its pieces and the degeneracy all need them."""
-    cp = _cusp_points_r3(m) if m.r3 != 0.0 else _cusp_points_r0(m)
+    cp = CUSP_POINTS[model_of(m)](m)
     cp.points.setflags(write=False)
     cp.theta.setflags(write=False)
     return cp
@@ -262,3 +264,9 @@ def _cusp_points_r0(m: Manipulator) -> CuspPoints:
     return CuspPoints(pts[order], theta[order])
 
 
+#: The cusp points of a manipulator, for each model of the library: the real
+#: roots of the sextic admissible in the model's chart.
+CUSP_POINTS: dict[Model, Callable[[Manipulator], CuspPoints]] = {
+    Model.FAMILY: _cusp_points_r0,
+    Model.OFFSET: _cusp_points_r3,
+}

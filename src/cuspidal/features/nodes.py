@@ -9,6 +9,9 @@ vanishes, apart from spurious factors, on the two spheres
 """
 from __future__ import annotations
 
+from collections.abc import Callable
+from dataclasses import dataclass
+
 import flint
 import numpy as np
 
@@ -23,6 +26,7 @@ from cuspidal.features.node_equations import (
     node_z_sign,
 )
 from cuspidal.features.sextic import CuspPoints
+from cuspidal.model.choice import Model, model_of
 from cuspidal.model.ik import lift_theta2
 from cuspidal.model.kinematics import Manipulator, check_manipulator
 
@@ -117,8 +121,11 @@ def node_points(m: Manipulator, tol: float = NODE_TOL) -> CuspPoints:
     0
     """
     check_manipulator(m)
-    if m.r3 != 0.0:
-        return offset_features.node_points(m, tol)
+    return MODELS[model_of(m)].points(m, tol)
+
+
+def _family_node_points(m: Manipulator, tol: float = NODE_TOL) -> CuspPoints:
+    """:func:`node_points` for the paper's family ``r3 = 0``."""
     tol = validate_tolerance("tol", tol)
     pts, ths = [], []
     for sphere, R in zip((1, -1), node_spheres(m.d3, m.d4, m.r2, np.sqrt)):
@@ -141,3 +148,17 @@ def node_points(m: Manipulator, tol: float = NODE_TOL) -> CuspPoints:
     T = np.array(ths, dtype=float).reshape(-1, 2, 3)
     order = np.lexsort((P[:, 0], P[:, 1])) if len(P) else np.empty(0, int)
     return CuspPoints(P[order], T[order])
+
+
+@dataclass(frozen=True)
+class NodeModel:
+    """What a model provides for the nodes of its critical curves: their points."""
+
+    points: Callable
+
+
+#: The implementation of :class:`NodeModel` for each model of the library.
+MODELS: dict[Model, NodeModel] = {
+    Model.FAMILY: NodeModel(_family_node_points),
+    Model.OFFSET: NodeModel(offset_features.node_points),
+}

@@ -23,12 +23,16 @@ both are the exact count of the point as given; exactly on a critical curve
 """
 from __future__ import annotations
 
+from collections.abc import Callable
+from dataclasses import dataclass
+
 import numpy as np
 from numpy.typing import ArrayLike
 
 from cuspidal.base.tolerances import IK_RESIDUAL_TOL, SINGULAR_LINE_TOL
 from cuspidal.base.validation import check_shape, real_array
 from cuspidal.model import offset_ik
+from cuspidal.model.choice import Model, model_of
 from cuspidal.model.kinematics import Manipulator, check_manipulator
 from cuspidal.model.quartic_roots import (
     count_section,
@@ -111,8 +115,11 @@ def _section(rho: object, z: object) -> tuple[np.ndarray, np.ndarray]:
 def reach_squared(m: Manipulator) -> float:
     """The bound ``(1 + d3 + d4)^2 + (r2 + d4)^2`` of ``|fk|^2`` (``r3 = 0``; with an
     offset :func:`cuspidal.model.offset_ik.reach_squared`)."""
-    if m.r3 != 0.0:
-        return offset_ik.reach_squared(m)
+    return MODELS[model_of(m)].reach_squared(m)
+
+
+def _family_reach_squared(m: Manipulator) -> float:
+    """:func:`reach_squared` for the paper's family ``r3 = 0``."""
     return (1.0 + m.d3 + m.d4) ** 2 + (m.r2 + m.d4) ** 2
 
 
@@ -184,8 +191,11 @@ def lift_theta2(m: Manipulator, theta3: ArrayLike, R: ArrayLike, z: ArrayLike) -
     (theta2, A, B)
         ``theta2`` in ``(-pi, pi]``.
     """
-    if m.r3 != 0.0:
-        return offset_ik.lift_theta2(m, theta3, R, z)
+    return MODELS[model_of(m)].lift_theta2(m, theta3, R, z)
+
+
+def _family_lift_theta2(m: Manipulator, theta3: ArrayLike, R: ArrayLike, z: ArrayLike) -> tuple:
+    """:func:`lift_theta2` for the paper's family ``r3 = 0``."""
     A = m.d3 + m.d4 * np.cos(theta3)
     B = m.r2 + m.d4 * np.sin(theta3)
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -242,8 +252,16 @@ def _root_lift(m: Manipulator):
     (vectorised): with an offset :func:`cuspidal.model.offset_ik.lift_root`; with
     ``r3 = 0`` :func:`lift_theta2`, ``theta2 = 0`` on an F1 line (every ``theta2``
     solves there)."""
-    if m.r3 != 0.0:
-        return lambda th3, R, z: offset_ik.lift_root(m, th3, R, z)
+    return MODELS[model_of(m)].root_lift(m)
+
+
+def _offset_root_lift(m: Manipulator):
+    """:func:`_root_lift` with an offset: :func:`cuspidal.model.offset_ik.lift_root`."""
+    return lambda th3, R, z: offset_ik.lift_root(m, th3, R, z)
+
+
+def _family_root_lift(m: Manipulator):
+    """:func:`_root_lift` for the paper's family ``r3 = 0``."""
 
     def lift(th3, R, z):
         th2, A, B = lift_theta2(m, th3, R, z)
@@ -289,3 +307,21 @@ def section_ik(m: Manipulator, rho: ArrayLike, z: ArrayLike, tol: float = IK_RES
     rho, z = _section(rho, z)
     rho, z = np.atleast_1d(rho).ravel(), np.atleast_1d(z).ravel()
     return solve_section(m, rho, z, reach_squared(m), _root_lift(m), tol)
+
+
+@dataclass(frozen=True)
+class LiftModel:
+    """What a model provides to solve the IK in the section: the bound of the squared
+    reach, the lift of a root theta3 of the quartic to theta2, and the lift of a
+    root to (theta2, u, B) used by the batched solvers."""
+
+    reach_squared: Callable
+    lift_theta2: Callable
+    root_lift: Callable
+
+
+#: The implementation of :class:`LiftModel` for each model of the library.
+MODELS: dict[Model, LiftModel] = {
+    Model.FAMILY: LiftModel(_family_reach_squared, _family_lift_theta2, _family_root_lift),
+    Model.OFFSET: LiftModel(offset_ik.reach_squared, offset_ik.lift_theta2, _offset_root_lift),
+}

@@ -13,6 +13,7 @@ from numpy.typing import ArrayLike
 from cuspidal.base.numerics import wrap
 from cuspidal.base.tolerances import SUPPORTED_MAX, SUPPORTED_MIN
 from cuspidal.base.validation import real_array
+from cuspidal.model.choice import Model, model_of
 from cuspidal.model.kinematics import Manipulator, check_manipulator
 
 __all__ = [
@@ -41,7 +42,7 @@ def check_offset(m: object, name: str = "m") -> None:
         the other lengths).
     """
     check_manipulator(m, name)
-    if m.r3 == 0.0:
+    if model_of(m) is not Model.OFFSET:
         raise ValueError(f"{name} must have an offset r3 != 0 for cuspidal.singular.offset (the reduced "
                          f"model needs W = sqrt(A^2 + r3^2) > 0); got {m!r}")
     if abs(m.r3) > SUPPORTED_MAX:

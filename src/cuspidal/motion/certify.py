@@ -9,10 +9,14 @@ one sign along a piecewise-linear path: a proof, not a sampling test.
 """
 from __future__ import annotations
 
+from collections.abc import Callable
+from dataclasses import dataclass
+
 import numpy as np
 from numpy.typing import ArrayLike
 
 from cuspidal.base.validation import real_array
+from cuspidal.model.choice import Model, model_of
 from cuspidal.model.kinematics import Manipulator, check_manipulator, det_jacobian
 from cuspidal.motion.offset_certify import (
     offset_det_gradient,
@@ -50,8 +54,11 @@ def det_jacobian_gradient(m: Manipulator, theta2: ArrayLike, theta3: ArrayLike) 
     With ``r3 != 0``: :func:`cuspidal.motion.offset_certify.offset_det_gradient`.
     """
     check_manipulator(m)
-    if m.r3 != 0.0:
-        return offset_det_gradient(m, theta2, theta3)
+    return MODELS[model_of(m)].gradient(m, theta2, theta3)
+
+
+def _family_det_jacobian_gradient(m: Manipulator, theta2: ArrayLike, theta3: ArrayLike) -> np.ndarray:
+    """:func:`det_jacobian_gradient` for the paper's family ``r3 = 0``."""
     t2, t3 = np.broadcast_arrays(real_array("theta2", theta2), real_array("theta3", theta3))
     c2, s2, c3, s3 = np.cos(t2), np.sin(t2), np.cos(t3), np.sin(t3)
     F1 = m.d3 + m.d4 * c3
@@ -72,8 +79,11 @@ def det_lipschitz_bound(m: Manipulator) -> float:
     ``r3 != 0``: :func:`cuspidal.motion.offset_certify.offset_lipschitz_bound`.
     """
     check_manipulator(m)
-    if m.r3 != 0.0:
-        return offset_lipschitz_bound(m)
+    return MODELS[model_of(m)].lipschitz_bound(m)
+
+
+def _family_det_lipschitz_bound(m: Manipulator) -> float:
+    """:func:`det_lipschitz_bound` for the paper's family ``r3 = 0``."""
     q = float(np.hypot(m.d3, m.r2))
     g2 = m.d4 * (m.d3 + m.d4) * q
     g3 = m.d4 * (m.d4 + m.d3 + m.d4) * (1.0 + q)
@@ -91,8 +101,11 @@ def det_hessian_bound(m: Manipulator) -> float:
     :func:`cuspidal.motion.offset_certify.offset_hessian_bound`.
     """
     check_manipulator(m)
-    if m.r3 != 0.0:
-        return offset_hessian_bound(m)
+    return MODELS[model_of(m)].hessian_bound(m)
+
+
+def _family_det_hessian_bound(m: Manipulator) -> float:
+    """:func:`det_hessian_bound` for the paper's family ``r3 = 0``."""
     q = float(np.hypot(m.d3, m.r2))
     a, d4 = m.d3 + m.d4, m.d4
     f22 = d4 * a * q
@@ -163,3 +176,25 @@ def certify_nonsingular(m: Manipulator, theta: ArrayLike) -> tuple[bool, int, fl
     f = det_jacobian(m, t23[:, 0], t23[:, 1])
     ok = bool(np.all(segments_zero_free(m, t23[:-1], t23[1:])))
     return ok, int(np.sign(f[0])), float(np.min(np.abs(f)))
+
+
+@dataclass(frozen=True)
+class DetBounds:
+    """What a model provides to certify ``det J`` along paths: its gradient in ``(theta2,
+    theta3)`` and global bounds on the norms of the gradient and the Hessian over
+    the torus."""
+
+    gradient: Callable
+    lipschitz_bound: Callable
+    hessian_bound: Callable
+
+
+#: The implementation of :class:`DetBounds` for each model of the library.
+MODELS: dict[Model, DetBounds] = {
+    Model.FAMILY: DetBounds(
+        _family_det_jacobian_gradient,
+        _family_det_lipschitz_bound,
+        _family_det_hessian_bound,
+    ),
+    Model.OFFSET: DetBounds(offset_det_gradient, offset_lipschitz_bound, offset_hessian_bound),
+}

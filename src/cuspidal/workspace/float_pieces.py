@@ -11,6 +11,7 @@ the pieces (:func:`monotone_pieces`), the ``rho`` where pieces meet levels
 """
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -23,6 +24,7 @@ from cuspidal.base.tolerances import (
     SWAP_BISECTIONS,
 )
 from cuspidal.features.cusps import cusp_points
+from cuspidal.model.choice import Model, model_of
 from cuspidal.model.kinematics import Manipulator
 from cuspidal.singular.family import arc_point, f2_cos_theta2, f2_theta3
 from cuspidal.workspace import offset_pieces
@@ -60,8 +62,11 @@ def abs_z(m: Manipulator, th2, branch):
     With ``r3 != 0`` the pieces are parametrised by ``theta3`` instead
     (:func:`cuspidal.workspace.offset_pieces.abs_z`).
     """
-    if m.r3 != 0.0:
-        return offset_pieces.abs_z(m, th2, branch)
+    return MODELS[model_of(m)].abs_z(m, th2, branch)
+
+
+def _family_abs_z(m: Manipulator, th2, branch):
+    """:func:`abs_z` for the paper's family ``r3 = 0``."""
     rho, z, _ = arc_point(m, th2, branch)
     return rho, np.abs(z)
 
@@ -76,8 +81,11 @@ def breakpoints(m: Manipulator) -> list[np.ndarray]:
 
     With ``r3 != 0``: ``theta3`` per arc (:func:`cuspidal.workspace.offset_pieces.breakpoints`).
     """
-    if m.r3 != 0.0:
-        return offset_pieces.breakpoints(m)
+    return MODELS[model_of(m)].breakpoints(m)
+
+
+def _family_breakpoints(m: Manipulator) -> list[np.ndarray]:
+    """:func:`breakpoints` for the paper's family ``r3 = 0``."""
     out = [[0.0, np.pi / 2.0, np.pi], [0.0, np.pi / 2.0, np.pi]]
     # cusps
     cp = cusp_points(m)
@@ -105,8 +113,16 @@ def monotone_pieces(m: Manipulator) -> list[Piece]:
     With ``r3 != 0``: the pieces of :func:`cuspidal.workspace.offset_pieces.monotone_pieces`
     (``branch`` is the arc's number, ``a, b`` are values of ``theta3``).
     """
-    if m.r3 != 0.0:
-        return [Piece(*p) for p in offset_pieces.monotone_pieces(m)]
+    return MODELS[model_of(m)].monotone_pieces(m)
+
+
+def _offset_monotone_pieces(m: Manipulator) -> list[Piece]:
+    """:func:`monotone_pieces` with an offset: those of :mod:`cuspidal.workspace.offset_pieces`."""
+    return [Piece(*p) for p in offset_pieces.monotone_pieces(m)]
+
+
+def _family_monotone_pieces(m: Manipulator) -> list[Piece]:
+    """:func:`monotone_pieces` for the paper's family ``r3 = 0``."""
     pieces = []
     for k, bp in enumerate(breakpoints(m)):
         _, zb = abs_z(m, bp, k)
@@ -125,8 +141,16 @@ def _height(m: Manipulator, branch: np.ndarray):
     three buffers) or :func:`cuspidal.workspace.offset_pieces.section_height` (r3 != 0),
     so the values are those of :func:`abs_z` to the bit.
     """
-    if m.r3 != 0.0:
-        return lambda th, x, y, w: offset_pieces.section_height(m, th)
+    return MODELS[model_of(m)].height(m, branch)
+
+
+def _offset_height(m: Manipulator, branch: np.ndarray):
+    """:func:`_height` with an offset: :func:`cuspidal.workspace.offset_pieces.section_height`."""
+    return lambda th, x, y, w: offset_pieces.section_height(m, th)
+
+
+def _family_height(m: Manipulator, branch: np.ndarray):
+    """:func:`_height` for the paper's family ``r3 = 0`` (in place in the buffers)."""
     d3, d4, r2 = m.d3, m.d4, m.r2
     branch_pi = branch * np.pi  # the shift of f2_theta3
 
@@ -203,4 +227,27 @@ def swap_levels(m: Manipulator, ps: list[Piece], z_a: float, z_b: float) -> list
     return out
 
 
-# --- the same pieces at raised precision (the certified route of the sweep) -------------
+
+
+@dataclass(frozen=True)
+class PieceModel:
+    """What a model provides for the pieces of the critical curves on which ``|z|`` is
+    monotone: the section point ``(rho, |z|)`` of a parameter on a branch, the
+    breakpoints of each branch, the pieces, and ``|z|`` along pieces as the
+    bisections compute it (the values of ``abs_z`` to the bit)."""
+
+    abs_z: Callable
+    breakpoints: Callable
+    monotone_pieces: Callable
+    height: Callable
+
+
+#: The implementation of :class:`PieceModel` for each model of the library.
+MODELS: dict[Model, PieceModel] = {
+    Model.FAMILY: PieceModel(
+        _family_abs_z, _family_breakpoints, _family_monotone_pieces, _family_height
+    ),
+    Model.OFFSET: PieceModel(
+        offset_pieces.abs_z, offset_pieces.breakpoints, _offset_monotone_pieces, _offset_height
+    ),
+}

@@ -13,6 +13,7 @@ raised precision with exact counts (see :func:`workspace_regions`).
 """
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -28,6 +29,7 @@ from cuspidal.base.validation import check_supported
 from cuspidal.features.cusps import cusp_points
 from cuspidal.features.nodes import node_points
 from cuspidal.features.sextic import CuspPoints
+from cuspidal.model.choice import Model, model_of
 from cuspidal.model.ik import exact_n_ik, n_ik
 from cuspidal.model.kinematics import Manipulator, check_manipulator
 from cuspidal.workspace.float_pieces import (
@@ -203,12 +205,12 @@ def workspace_regions(m: Manipulator) -> Regions:
         check_supported(name, getattr(m, name))
     nodes = node_points(m)
     node_levels = [abs(float(z)) for z in nodes.z]
-    if m.r3 != 0.0:  # the crossings of the pieces, found directly (offset_pieces)
-        node_levels += crossing_levels(m)
+    model = MODELS[model_of(m)]
+    node_levels += model.crossing_levels(m)
     try:
         regions, levels = _sweep_regions(m, _FloatKernel(m), node_levels)
     except RuntimeError as exc:
-        if m.r3 != 0.0:  # the raised-precision route is written for r3 = 0
+        if not model.precise:
             raise
         # the certified route: the same sweep at raised precision, samples counted exactly
         problem = str(exc)
@@ -223,3 +225,29 @@ def workspace_regions(m: Manipulator) -> Regions:
             raise RuntimeError(problem) from None
     regions.sort(key=lambda r: (r.bounded, r.n_ik, r.sample))  # the outside first
     return Regions(tuple(regions), levels, nodes)
+
+
+@dataclass(frozen=True)
+class SweepModel:
+    """What a model provides to the sweep beyond its pieces: the levels where two
+    pieces cross that are not nodes found by :func:`cuspidal.features.nodes.node_points`,
+    and whether the raised-precision route (:mod:`cuspidal.workspace.precise_sweep`)
+    is written for it."""
+
+    crossing_levels: Callable[[Manipulator], list[float]]
+    precise: bool
+
+
+def _no_levels(m: Manipulator) -> list[float]:
+    """No crossing of pieces beyond the nodes (the paper's family)."""
+    del m
+    return []
+
+
+#: The sweep's part of each model of the library.  With an offset the pieces'
+#: crossings are found directly (:func:`cuspidal.workspace.offset_pieces.crossing_levels`);
+#: the raised-precision route is written for ``r3 = 0`` only.
+MODELS: dict[Model, SweepModel] = {
+    Model.FAMILY: SweepModel(_no_levels, precise=True),
+    Model.OFFSET: SweepModel(crossing_levels, precise=False),
+}
