@@ -85,10 +85,10 @@ def test_check_claims_counts_counterexamples():
     rows = [_row(), _row(k=2, n_ik_max=4, homotopy="4(1,0)", n_aspects=4, n_aspects_merged=4),
             _row(k=3, status="classify failed")]
     res = {r["key"]: r for r in comparison.check_claims(rows)}
-    assert res["S4-non-cuspidal-binary"]["verdict"] == "fails"
-    assert res["S4-non-cuspidal-binary"]["n_premise"] == 2
-    assert res["S4-non-cuspidal-binary"]["cells"] == "(1,1,2)"
-    assert res["S4-non-cuspidal-binary"]["example"].startswith("d3=0.5, r2=0.5, d4=0.5: 0 cusps, quaternary")
+    assert res["S4-0cusps"]["verdict"] == "fails"
+    assert res["S4-0cusps"]["n_premise"] == 2
+    assert res["S4-0cusps"]["cells"] == "(1,1,2)"
+    assert res["S4-0cusps"]["example"].startswith("d3=0.5, r2=0.5, d4=0.5: 0 cusps, quaternary")
     assert res["S4-one-class"]["verdict"] == "fails"
     assert res["S4-2cusps"]["verdict"] == "vacuous"
     # the one binary row has 2 aspects: "can have 2 or 4 aspects" holds only in part

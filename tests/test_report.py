@@ -33,30 +33,34 @@ def test_markdown_table_shape_and_escape():
     assert t.splitlines() == ["| a | b |", "| --- | --- |", "| x\\|y | 1 |"]
 
 
-def test_tables_1_to_3_hold_every_printed_cell_once():
-    paper = comparison.read_paper_tables()
-    out = report.tables_1_to_3_markdown(paper, _comparison())
-    assert set(out) == {1, 2, 3}
-    for r in paper:
-        name = f"({r['i']},{r['j']},{r['k']})"
-        t = {"0": 1, "2": 2, "4": 3}[r["n_cusps"]]
-        body = out[t].split("\n\n")[0]
-        assert body.count(name) == 1, (name, t)
-
-
-def test_tables_1_to_3_mark_a_difference_independently_found():
-    """A cell whose printed and computed values differ (read from the two CSV
-    files directly, not from the report) is in bold in its table."""
+def test_differences_list_every_difference_independently_found():
+    """Every cell whose printed and computed number of IK solutions or of cusps
+    differ (read from the two CSV files directly, not from the comparison) is
+    listed, with its erratum, and no cell that agrees in every property is."""
     paper = {(r["i"], r["j"], r["k"]): r for r in comparison.read_paper_tables()}
     cls = {(r["i"], r["j"], r["k"]): r for r in tables.read_csv(paths.data_file("classification.csv"))}
-    out = report.tables_1_to_3_markdown(list(paper.values()), _comparison())
+    out = report.differences_markdown(_comparison())
+    lines = out.splitlines()
+    assert lines and all(x.startswith("- {ref}`E") for x in lines)
     n = 0
     for key, p in paper.items():
-        if comparison.normalise(p["n_ik_max"]) != comparison.normalise(cls[key]["n_ik_max"]):
-            t = {"0": 1, "2": 2, "4": 3}[p["n_cusps"]]
-            assert f"**({','.join(key)})**" in out[t]
-            n += 1
+        name = f"({','.join(key)})"
+        for prop, slug in (("n_ik_max", "binary-quaternary"), ("n_cusps", "four-cusps")):
+            if comparison.normalise(p[prop]) != comparison.normalise(cls[key][prop]):
+                assert any(name in x and f"erratum-{slug}" in x for x in lines), (name, prop)
+                n += 1
+        props = ("n_cusps", "n_ik_max", "generic", "n_aspects_merged")
+        if all(comparison.normalise(p[q.replace("_merged", "")]) == comparison.normalise(cls[key][q])
+               for q in props):
+            assert name not in out, name
     assert n > 0
+
+
+def test_differences_restricted_to_cells():
+    rows = _comparison()
+    assert report.differences_markdown(rows, [(1, 1, 1)]) == ""  # agrees with the paper
+    one = report.differences_markdown(rows, [(1, 2, 7)]).splitlines()
+    assert one and all("(1,2,7)" in x and "(1,1,6)" not in x for x in one)
 
 
 def test_table4_markdown_has_every_row_and_marks_cells():

@@ -228,7 +228,8 @@ def _v(r: dict, aspect_col: str) -> dict:
             "hom": normalise(r["homotopy"])}
 
 
-#: The claims of Sections 4 and 6, in the paper's order.
+#: The claims of Sections 4 and 6, in the paper's order, each once (``section``: where the
+#: paper states it; the class 2(1,0) as the only one is also in the abstract and Section 6).
 CLAIMS: tuple[Claim, ...] = (
     Claim("S4-0cusps", "4", "All non-cuspidal manipulators (0 cusp points) are binary and generic; "
           "they may have 2 or 4 aspects",
@@ -243,7 +244,7 @@ CLAIMS: tuple[Claim, ...] = (
           lambda v: v["nik"] == 4 and ((v["gen"] and v["hom"] == "2(1,0)" and v["asp"] == 2)
                                        or (not v["gen"] and v["asp"] == 4)),
           (("generic", lambda v: v["gen"]), ("non-generic", lambda v: not v["gen"]))),
-    Claim("S4-one-class", "4", "Only one homotopy class, 2(1,0), is found among the eight possible",
+    Claim("S4-one-class", "abstract, 4, 6", "Only one homotopy class, 2(1,0), is found among the eight possible",
           lambda v: v["gen"] and v["nik"] == 4, lambda v: v["hom"] == "2(1,0)"),
     Claim("S6-binary", "6", "All binary manipulators are generic and non-cuspidal and can have "
           "2 or 4 aspects",
@@ -256,8 +257,6 @@ CLAIMS: tuple[Claim, ...] = (
     Claim("S6-quaternary-generic", "6", "Quaternary generic manipulators have 2 aspects and belong "
           "to the homotopy class 2(1,0)",
           lambda v: v["nik"] == 4 and v["gen"], lambda v: v["asp"] == 2 and v["hom"] == "2(1,0)"),
-    Claim("S4-non-cuspidal-binary", "4", "All non-cuspidal manipulators are binary",
-          lambda v: v["nc"] == 0, lambda v: v["nik"] == 2),
 )
 
 

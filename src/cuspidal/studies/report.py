@@ -17,7 +17,7 @@ from cuspidal.studies.comparison import Reason
 
 __all__ = [
     "ERRATA", "erratum_number", "erratum_ref", "markdown_table", "named_table", "cell_text",
-    "table4_markdown", "PAPER_TABLES", "tables_1_to_3_markdown", "rounding_box_markdown",
+    "table4_markdown", "differences_markdown", "rounding_box_markdown",
 ]
 
 #: The errata list of the book, in order: slug -> short title.  The item
@@ -146,17 +146,6 @@ def table4_markdown(printed: Sequence[Mapping], computed: Mapping[str, Mapping])
     return markdown_table(headers, rows)
 
 
-#: The layout of the paper's Tables 1-3: ``table -> (n_cusps, [(column title,
-#: predicate on a row of data/paper_tables.csv), ...])``.
-PAPER_TABLES = {
-    1: (0, [("Binary generic, 2 aspects", lambda r: r["n_aspects"] == "2"),
-            ("Binary generic, 4 aspects", lambda r: r["n_aspects"] == "4")]),
-    2: (2, [("Quaternary non-generic, 4 aspects", lambda r: True)]),
-    3: (4, [("Quaternary generic, class 2(1,0), 2 aspects", lambda r: r["generic"] == "true"),
-            ("Quaternary non-generic, 4 aspects", lambda r: r["generic"] != "true")]),
-}
-
-
 #: The words of the compared properties.
 PROPERTY_NAMES = {"n_cusps": "cusps", "n_ik_max": "IK solutions", "generic": "generic",
                   "n_aspects": "aspects", "homotopy": "class"}
@@ -180,60 +169,30 @@ def _slug_of(row: Mapping) -> str | None:
     return "claims"
 
 
-def tables_1_to_3_markdown(paper: Sequence[Mapping], comparison_rows: Sequence[Mapping]
-                           ) -> dict[int, str]:
-    """The paper's Tables 1, 2 and 3 in the paper's layout (rows: the zones ``i``),
-    every cell whose recomputed properties differ in bold, each table cell
-    followed by the errata of its cells, and one line per difference below.
+def differences_markdown(comparison_rows: Sequence[Mapping],
+                         cells: Iterable[tuple[int, int, int]] | None = None) -> str:
+    """The differences of ``cells`` (all cells if None) with the paper, one list item per
+    erratum and property: ``E<n>: (i,j,k), ...: <property> printed <v>, computed **<w>**``.
 
-    ``paper``: :func:`cuspidal.studies.comparison.read_paper_tables`;
-    ``comparison_rows``: :func:`cuspidal.studies.comparison.compare_with_paper`.
-    Returns ``{1: text, 2: text, 3: text}``.
+    ``comparison_rows``: :func:`cuspidal.studies.comparison.compare_with_paper`.  The
+    differences due to the paper's merged count of aspects (erratum
+    ``aspect-convention``) and those that follow from another (the homotopy class) are
+    left out.  Returns an empty string when no difference is left.
     """
-    by_cell: dict[tuple, list] = {}
+    keep = None if cells is None else {tuple(int(x) for x in c) for c in cells}
+    grouped: dict[tuple, list[str]] = {}
     for r in comparison_rows:
-        by_cell.setdefault((int(r["i"]), int(r["j"]), int(r["k"])), []).append(r)
-    out = {}
-    for t, (n_cusps, columns) in PAPER_TABLES.items():
-        rows_t = [r for r in paper if r["n_cusps"] == str(n_cusps)]
-        zones = sorted({int(r["i"]) for r in rows_t})
-        body, notes = [], []
-        for i in zones:
-            line = [str(i)]
-            for _, pred in columns:
-                labels, slugs = [], []
-                for r in rows_t:
-                    key = (int(r["i"]), int(r["j"]), int(r["k"]))
-                    if key[0] != i or not pred(r):
-                        continue
-                    diffs = [(d, _slug_of(d)) for d in by_cell.get(key, []) if _slug_of(d)]
-                    name = f"({key[0]},{key[1]},{key[2]})"
-                    strong = any(s != "aspect-convention" for _, s in diffs)
-                    labels.append(f"**{name}**" if strong else (f"*{name}*" if diffs else name))
-                    for d, s in diffs:
-                        slugs.append(s)
-                        if s != "aspect-convention":
-                            notes.append((s, name, d))
-                refs = [erratum_ref(s) for s in dict.fromkeys(sorted(slugs, key=erratum_number))]
-                line.append("; ".join(labels) + (" — " + ", ".join(refs) if refs else "") if labels else "")
-            body.append(line)
-        text = markdown_table(["zone"] + [c for c, _ in columns], body)
-        if notes:
-            grouped: dict = {}
-            for s, name, d in notes:
-                grouped.setdefault((s, d["property"], d["paper"], d["computed"]), []).append(name)
-            items = [f"{erratum_ref(s)}: {', '.join(sorted(names))}: {PROPERTY_NAMES.get(prop, prop)} "
-                     f"printed {pv}, computed **{cv}**"
-                     for (s, prop, pv, cv), names in sorted(grouped.items(),
-                                                           key=lambda kv: erratum_number(kv[0][0]))]
-            text += "\n\nIn bold, the cells whose recomputed properties differ:\n\n" + \
-                "\n".join(f"- {x}" for x in items)
-        if any(_slug_of(d) == "aspect-convention" for r in rows_t
-               for d in by_cell.get((int(r["i"]), int(r["j"]), int(r["k"])), [])):
-            text += ("\n\nIn italics, the cells whose strict number of aspects differs from the "
-                     f"printed one, which is the merged count ({erratum_ref('aspect-convention')}).")
-        out[t] = text
-    return out
+        key = (int(r["i"]), int(r["j"]), int(r["k"]))
+        s = _slug_of(r)
+        if s is None or s == "aspect-convention" or (keep is not None and key not in keep):
+            continue
+        grouped.setdefault((s, r["property"], r["paper"], r["computed"]), []).append(
+            "({},{},{})".format(*key))
+    items = [f"- {erratum_ref(s)}: {', '.join(sorted(names))}: {PROPERTY_NAMES.get(prop, prop)} "
+             f"printed {pv}, computed **{cv}**"
+             for (s, prop, pv, cv), names in sorted(grouped.items(),
+                                                   key=lambda kv: erratum_number(kv[0][0]))]
+    return "\n".join(items)
 
 
 def rounding_box_markdown(boxes: Sequence, printed_cells: Mapping[str, str],
