@@ -22,6 +22,19 @@ def test_errata_numbers_and_refs():
         report.erratum_number("no-such-slug")
 
 
+def test_errata_are_the_sections_of_the_conclusions():
+    """The numbers E<n> that the tables print are those of the headings of the
+    errata list in the chapter on the conclusions, in order, with their titles."""
+    import json
+    import re
+
+    nb = json.loads((paths.book_dir() / "06_conclusions.ipynb").read_text())
+    text = "\n".join("".join(c["source"]) for c in nb["cells"] if c["cell_type"] == "markdown")
+    found = re.findall(r"^\(erratum-([a-z0-9-]+)\)=\n### E(\d+)\. (.+)$", text, re.M)
+    assert [(s, int(n), t) for s, n, t in found] == \
+        [(s, report.erratum_number(s), t) for s, t in report.ERRATA.items()]
+
+
 def test_cell_text_marks_differences_only():
     assert report.cell_text("(1,1,1)", "(1,1,1)", "table4-cells") == "(1,1,1)"
     t = report.cell_text("(1,2,6)", "(1,1,6)", "table4-cells")
