@@ -1,8 +1,8 @@
 """The book's tables of the paper beside the recomputation, as MyST Markdown.
 
-Every function returns the text of one table (a Markdown table for
-:class:`IPython.display.Markdown`, rendered by the book as HTML and in the
-PDF); a difference with the paper is in bold and followed by a reference
+Every function returns MyST Markdown for :class:`IPython.display.Markdown`
+(a table, or the list of the differences of Tables 1-3), rendered by the book
+as HTML and in the PDF; a difference with the paper is in bold and followed by a reference
 ``E<n>`` to its item of the errata list (:data:`ERRATA`, the sections
 ``(erratum-<slug>)=`` of the chapter on the conclusions).  The values come
 from :mod:`cuspidal.studies.comparison` and :mod:`cuspidal.studies.examples`; nothing here
