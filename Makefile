@@ -150,7 +150,7 @@ lint: $(STAMP)
 	$(VENV)/bin/ruff check src tests benchmarks
 
 browser: $(STAMP)
-	$(call pytest,-m browser -o addopts= tests/test_browser.py tests/test_explorer_browser.py)
+	$(call pytest,-m browser -o addopts= tests/test_browser.py tests/test_explorer_browser.py tests/test_reader_lint.py)
 
 # Everything in data/ that code computes (the paper's transcribed tables are
 # not touched). Run it after a change under src/, then `make notebooks`.
