@@ -85,8 +85,7 @@ NAMES_ALLOWED = {
 DEVELOPER_WORDS = (
     "pytest",
     "nbval",
-    "glue",
-    "glued",
+    "glue",  # not "glued": the sides of the cut torus are glued, in chapter 2
     "dask",
     "parquet",
     "workers?",

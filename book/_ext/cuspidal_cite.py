@@ -319,7 +319,7 @@ def _env_store(env) -> dict[str, list[dict]]:
 
 def _chapter_title(doctree) -> str:
     for sec in doctree.findall(nodes.section):
-        return sec[0].astext()
+        return node_plain(sec[0])
     return ""
 
 
