@@ -98,8 +98,303 @@ DEVELOPER_WORDS = (
     "CI",
 )
 
-#: known violations not mended yet: (rule, page, offending text) -> reason
-KNOWN: dict[tuple[str, str, str], str] = {}
+#: Known violations, not mended yet: (rule, page) -> (reason, the offending texts).
+#: Each text must still occur (a stale entry fails), and nothing else may.
+KNOWN: dict[tuple[str, str], tuple[str, tuple[str, ...]]] = {
+    ('code-names', '01_introduction'): (
+        (
+            "the front page's line to the PDF edition, written by the citation extension (bei"
+            'ng reworked: a PDF link only where the PDF exists)'
+        ),
+        (
+            'cuspidal.pdf',
+        ),
+    ),
+    ('code-names', '04_analysis'): (
+        "text written by hidden code of the chapter (the glued sweep note, the surfaces' table), not yet reworded",
+        (
+            '`data/samples.csv`',
+            '`cad.locate_cell`',
+            'cusp_on_z0_minus',
+            'cusp_on_z0_plus',
+        ),
+    ),
+    ('code-names', '05_examples'): (
+        'headers of the evidence table of (b), written by a code cell, not yet reworded',
+        (
+            'n_ik',
+            'fk(theta)',
+        ),
+    ),
+    ('code-names', '06_conclusions'): (
+        (
+            'errata prose, edited on another branch at the same time; the chapter-10 link tit'
+            "le comes from its heading's math"
+        ),
+        (
+            '`data/split_cells.csv`',
+            '`cuspidal.studies.examples.rounding_box_cells`',
+            'nodes_on_z0',
+            'r_3',
+        ),
+    ),
+    ('code-names', '07_parameter_atlas'): (
+        "the precomputation's command and files in the prose, not yet moved to the appendix",
+        (
+            '`cuspidal data atlas`',
+            '`data/atlas_<slice>.csv`',
+            '`data/atlas_*.csv`',
+            '`classify`',
+            '`cuspidal.classify`',
+        ),
+    ),
+    ('code-names', '09_after_the_paper'): (
+        "the closed forms named by their functions in the prose and in the check's output, not yet reworded",
+        (
+            '`criteria.n_nodes`',
+            '`criteria.has_void`',
+            '`criteria.topology_domains`',
+            '`classify`',
+            '`criteria.design_criteria`',
+            'cusp_count',
+            'count_cusps',
+        ),
+    ),
+    ('code-names', '10_relaxing_r3'): (
+        "chapter 10's prose names its derivations by function, not yet reworded",
+        (
+            '`cuspidal.symbolic`',
+            '`DerivationError`',
+            '`Manipulator(d3, d4, r2, r3)`',
+            '`symbolic.forward_kinematics_r3`',
+            '`symbolic.det_jacobian_r3`',
+            '`cuspidal.singular.offset`',
+            '`symbolic.quartic_r3`',
+            '`symbolic.cusp_polynomial_r3`',
+            '`symbolic.cusp_admissibility_r3`',
+            '`count_cusps(d3, d4, r2, r3)`',
+            '`cusp_points`',
+            '`offset_atlas.cusp_thresholds`',
+            '`symbolic.symmetries_r3`',
+            '`fk`',
+            '`atlas.SLICES`',
+            '`n_ik`',
+            '`cuspidal.model.offset_ik`',
+            '`cuspidal.classify`',
+            '`python -m cuspidal.studies.offset_atlas`',
+            '`data/offset_atlas_types.csv`',
+            '`classify`',
+            '`count_cusps`',
+            '`singularities`',
+            '`offset_atlas.cell_breaks`',
+            '`complex_roots`',
+            '`1(0,0)+2(1,0)`',
+            '`2(0,0)`',
+        ),
+    ),
+    ('code-names', 'how_to_cite'): (
+        'the version and PDF sentence of the page, and a caption quoted from the tutorial, not yet reworded',
+        (
+            '`cuspidal`',
+            '`cuspidal.__version__`',
+            '`cuspidal.pdf`',
+            '`make pdf`',
+            'plot_manipulator',
+        ),
+    ),
+    ('developer-words', '01_introduction'): (
+        "the front page's line to the PDF edition (see code-names)",
+        (
+            'make pdf',
+        ),
+    ),
+    ('developer-words', '08_your_manipulator'): (
+        "the tutorial's install steps, not yet pointed to the appendix",
+        (
+            'make book',
+            'make test',
+            'unit tests',
+        ),
+    ),
+    ('developer-words', '09_after_the_paper'): (
+        'the speed of the closed forms referred to the benchmarks, not yet moved to the appendix',
+        (
+            'benchmarks',
+        ),
+    ),
+    ('developer-words', 'how_to_cite'): (
+        "the page's PDF sentence (see code-names)",
+        (
+            'make pdf',
+        ),
+    ),
+    ('wide-code', '08_your_manipulator'): (
+        "the tutorial's install command with its comment on one line",
+        (
+            'make book     # creates .venv from the pinned lock, installs cuspidal (editable), builds the book',
+        ),
+    ),
+    ('glue-assert', '02_preliminaries'): (
+        (
+            'a visible cell that guards the prose; hiding it (remove-input) is the visible-pl'
+            'umbing part of issue 20, not done yet'
+        ),
+        (
+            'glue(',
+            'assert b_row[2] == max(',
+            'glue("b_n_sol", word(max(int(v) for v in b_row[3].split(" or "))), display=False)',
+            'assert {homotopy_class(singular_curves(example(f))) for f in gq_paper} == {',
+            'assert all(printed[f].startswith("n.g") for f in ng)',
+        ),
+    ),
+    ('glue-assert', '03_problem_formulation'): (
+        (
+            'a visible cell that guards the prose; hiding it (remove-input) is the visible-pl'
+            'umbing part of issue 20, not done yet'
+        ),
+        (
+            'assert sp.expand(symbolic_family.det_jacobian() + S.d4 * F1 * F2) == 0',
+            'assert (',
+            'assert sp.expand(pap1 - surf["A_zero"]) == 0  # the first printed surface is A_0',
+            'assert all(r.value > last_zone for r in others)',
+            'glue(f"zone_b{n}", Markdown(f"$d_3={sp.latex(exact)}$"), display=False)',
+            'glue(f"cross_{n}", same + diff, display=False)',
+            'glue(f"change_{n}", diff, display=False)',
+            'assert all(changes[n][0] == 0 for n in ("cusp_on_z0_plus", "cusp_on_z0_minus"))',
+            'assert all(changes[n][1] == 0 for n in ("lead_S", "A_zero"))',
+        ),
+    ),
+    ('glue-assert', '06_conclusions'): (
+        (
+            'a visible cell that guards the prose; hiding it (remove-input) is the visible-pl'
+            'umbing part of issue 20, not done yet'
+        ),
+        (
+            'assert sp.simplify(derived["m3"] / printed_m3) == syms["d4"]  # one factor d4 missing',
+            'glue("disc_missing", Markdown(f"${sp.latex(missing)}$"), display=False)',
+            'glue("disc_n_printed", len(sp.Add.make_args(sp.expand(printed_s2))), display=False)',
+            'assert PRINTED < set(level3)',
+            'glue("n_level3", len(level3), display=False)',
+            'glue(',
+            'assert all(paper_by[c]["n_ik_max"] == "2" and cls_by[c]["n_ik_max"] == "4" for c in nik)',
+            'assert all(paper_by[c]["n_cusps"] == "2" for c in cusp) and counts == [4] * len(cusp)',
+            'assert all(cls_by[c]["n_aspects_merged"] == paper_by[c]["n_aspects"] for c in conv)',
+            'assert set(strict) <= {"5", "6"}',
+        ),
+    ),
+    ('glue-assert', '08_your_manipulator'): (
+        (
+            'a visible cell that guards the prose; hiding it (remove-input) is the visible-pl'
+            'umbing part of issue 20, not done yet'
+        ),
+        (
+            'assert "2*d3 - 3" in {z.name for z in cad.cad().zones}  # d3 = 1.5 is a zone boundary',
+        ),
+    ),
+    ('glue-assert', '11_explorer'): (
+        (
+            'a visible cell that guards the prose; hiding it (remove-input) is the visible-pl'
+            'umbing part of issue 20, not done yet'
+        ),
+        (
+            'assert mixed <= exact[surface], sorted(',
+        ),
+    ),
+    ('raw-output', '01_introduction'): (
+        'a printed result; a glued sentence, table or formula needs the chapter re-executed, not done yet',
+        (
+            'plain-text output: cuspidal 0.1.0',
+            'plain-text output: second surface as printed: total degree 8 in (d3, r2, d4), 14 terms',
+        ),
+    ),
+    ('raw-output', '02_preliminaries'): (
+        'a printed result; a glued sentence, table or formula needs the chapter re-executed, not done yet',
+        (
+            'plain-text output: Figure 1 manipulator: d3 = 2, d4 = 1.5, r2 = 1',
+            'plain-text output: Figure 1: det J == d4 F1 F2 to 1e-12 (relative): True; independent of theta1: True',
+            (
+                'plain-text output: Figure 1: 2 aspects (strict), 2 merged at crossings, 0 crossi'
+                'ng points of singular curves'
+            ),
+            'plain-text output: rho in [0.010, 0.119]: 0 solutions',
+            (
+                'plain-text output: region with 0 solutions (outside the workspace), interior poi'
+                'nt (rho, z) = (1.000, 4.500)'
+            ),
+            'plain-text output: loop: circle of radius 0.2893 around C3 = (1.3555, +0.5047)',
+            'plain-text output: posture_change_path(Table 4 (a)) raises ValueError:',
+            'plain-text output: L1: homotopy class (1, 0)',
+            'plain-text output: L1 backwards: (-1, 0)',
+        ),
+    ),
+    ('raw-output', '05_examples'): (
+        'a printed result; a glued sentence, table or formula needs the chapter re-executed, not done yet',
+        (
+            'plain-text output: point (x, y, z) = (1.01843, 0, 0.02000); n_ik = 4',
+            'plain-text output: $ python -m cuspidal classify --d3 0.21 --d4 0.05 --r2 0.1',
+            'plain-text output: $ python -m cuspidal classify --d3 0.21 --d4 0.25 --r2 0.19',
+            'plain-text output: $ python -m cuspidal classify --d3 0.21 --d4 0.21 --r2 0.2',
+            'plain-text output: $ python -m cuspidal classify --d3 1.36 --d4 0.75 --r2 0.35',
+            'plain-text output: $ python -m cuspidal classify --d3 0.75 --d4 0.85 --r2 0.52',
+            'plain-text output: $ python -m cuspidal classify --d3 1.11 --d4 1.4 --r2 0.13',
+            'plain-text output: $ python -m cuspidal classify --d3 1.97 --d4 0.1 --r2 1',
+            'plain-text output: $ python -m cuspidal classify --d3 1.97 --d4 1.54 --r2 1',
+        ),
+    ),
+    ('raw-output', '06_conclusions'): (
+        'a printed result; a glued sentence, table or formula needs the chapter re-executed, not done yet',
+        (
+            'plain-text output: 50 cells cut: 19 by d4 = d3, 45 by nodes_on_z0',
+            (
+                'plain-text output: 15 cells printed binary are quaternary, class 4(1,0); Table 4'
+                ' (b): 4 IK solutions, class 4(1,0)'
+            ),
+            'plain-text output: (1,2,7): printed 2 aspects; computed 4 (strict and merged), 50 points: 4',
+            'plain-text output: cells printed with 2 cusps: (3,1,7), (3,2,7), (3,3,7), (4,1,7), (4,2,7), (5,1,7)',
+            'plain-text output: 37 cells: printed 4 = merged count; strict counts 5 in 30 cells, 6 in 7 cells',
+            (
+                "plain-text output: Table 4 (c): on the surface 'd3 = d4 (the F1 lines appear)'; "
+                '3 merged, 4 strict aspects'
+            ),
+        ),
+    ),
+    ('raw-output', '07_parameter_atlas'): (
+        'a printed result; a glued sentence, table or formula needs the chapter re-executed, not done yet',
+        (
+            "plain-text output: 8 slices, 51200 classified manipulators; 105 cells in the paper's tables",
+            'plain-text output: share of each slice (200x200 grid) with 0 / 2 / 4 cusps',
+            'plain-text output: combinations found on the grids:',
+            'plain-text output: column (d3, r2) = (1.36, 0.35): 112 values of d4 in the cells (4,1,1) to (4,1,7)',
+            'plain-text output: 94 of 105 cells hit by the grids',
+            'plain-text output: cells not hit by any grid point: 11',
+            'plain-text output: non-cuspidal grid points: 17747; quaternary among them: 13076 (73.7 %)',
+            'plain-text output: grid points where classify could not resolve the regions: 0 of 51200',
+        ),
+    ),
+    ('raw-output', '09_after_the_paper'): (
+        'a printed result; a glued sentence, table or formula needs the chapter re-executed, not done yet',
+        (
+            'plain-text output: cusp_count vs count_cusps (Sturm): 0 disagreements in 200000',
+            (
+                'plain-text output: d3 = 0.5: non-cuspidal quaternary points of the map: 89, mean'
+                ' 4-solution share 0.30, mean'
+            ),
+        ),
+    ),
+    ('raw-output', '11_explorer'): (
+        'a printed result; a glued sentence, table or formula needs the chapter re-executed, not done yet',
+        (
+            (
+                'plain-text output: largest cells: (5,1,2) 15.7 %, (1,5,7) 11.8 %, (5,1,7) 7.2 %,'
+                ' (5,1,3) 7.2 %, (2,4,6) 4.5 %,'
+            ),
+            (
+                'plain-text output: cells mixed in genericity on the grid: (1,1,4) (1,2,4) (1,3,3'
+                ') (1,3,4) (1,4,3) (1,5,3) (2,1,4)'
+            ),
+        ),
+    ),
+}
 
 # --- reading the HTML ---------------------------------------------------------
 
@@ -301,11 +596,17 @@ def _built_book():
 
 def _check(rule: str, stem: str) -> None:
     found = violations(rule, stem)
-    known = {t for (r, p, t) in KNOWN if (r, p) == (rule, stem)}
+    known = set(KNOWN.get((rule, stem), ("", ()))[1])
     new = [t for t in found if t not in known]
     stale = sorted(known - set(found))
     assert not new, f"{stem}: {len(new)} violation(s) of {rule}:\n  " + "\n  ".join(new)
     assert not stale, f"{stem}: KNOWN entries of {rule} that no longer occur: {stale}"
+
+
+def test_known_entries_name_pages_and_rules_of_the_book():
+    pages = set(toc_pages())
+    for (rule, stem), (reason, texts) in KNOWN.items():
+        assert rule in RULES and stem in pages and reason and texts, (rule, stem)
 
 
 @pytest.mark.parametrize("stem", toc_pages())
@@ -340,5 +641,6 @@ if __name__ == "__main__":  # a survey: every violation, page by page
             v = violations(rule, stem)
             total += len(v)
             for t in v:
-                print(f"{rule:16} {stem:24} {t}")
+                tag = "known" if t in KNOWN.get((rule, stem), ("", ()))[1] else "NEW"
+                print(f"{rule:16} {stem:24} {tag:5} {t}")
         print(f"== {rule}: {total}")
