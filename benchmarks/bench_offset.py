@@ -12,8 +12,7 @@ from __future__ import annotations
 import numpy as np
 from timing import best_of, measured, per_call
 
-from cuspidal import Manipulator, classify, workspace_regions
-from cuspidal.classification.result import UnresolvedError
+from cuspidal import Manipulator, UnresolvedError, classify, workspace_regions
 
 
 def _draws():
