@@ -168,7 +168,7 @@ LAYOUT_SCRIPT = """
 <script>
 window.addEventListener("load", function () {
   function report() {
-    var out = {scroll: [], tables: [], math: []};
+    var out = {scroll: [], tables: [], math: [], figures: []};
     var article = document.querySelector("article.bd-article") || document.body;
     var right = article.getBoundingClientRect().right;
     var describe = function (el) {
@@ -199,6 +199,13 @@ window.addEventListener("load", function () {
         out.math.push("equation " + Math.round(r.width) + " px in a box of " + Math.round(box.width)
           + " px: " + el.textContent.trim().slice(0, 70));
       }
+    });
+    // every image of a cell output: the figure it belongs to (its id, the name of
+    // its files in book/figures), its natural width and the width it is shown at
+    article.querySelectorAll(".cell_output img").forEach(function (img) {
+      var fig = img.closest("figure[id]");
+      out.figures.push({id: fig ? fig.id : null, natural: img.naturalWidth,
+                        shown: img.getBoundingClientRect().width, src: img.getAttribute("src")});
     });
     var pre = document.createElement("pre");
     pre.id = "layout-report";
@@ -256,3 +263,47 @@ def test_every_equation_fits_the_column(html_dir, repo_root, layout_cache, stem,
     """Displayed equations of the text (Markdown cells) as well as of the outputs."""
     report = _layout(_page(html_dir, repo_root, stem, required), layout_cache)
     assert not report["math"], f"{stem}: equations wider than the column:\n  " + "\n  ".join(report["math"])
+
+
+# --- figures: the smallest text as displayed -------------------------------------------
+
+
+def _figure_text_px(repo_root: Path, fig: dict) -> tuple[float, str]:
+    """Displayed height (CSS px) of the smallest text of one inline figure, and its text.
+
+    The font size and the saved width come from the PNG download that
+    :func:`cuspidal.plotting.save_figure` wrote (book/figures/<id>.png), the
+    width at which the page shows the figure from the browser.
+    """
+    from PIL import Image
+
+    from cuspidal.plotting.legibility import TextRecord, displayed_text_px
+
+    png = repo_root / "book" / "figures" / f"{fig['id']}.png"
+    assert png.is_file(), f"figure {fig['id']}: no {png} (every figure goes through save_figure)"
+    with Image.open(png) as im:
+        rec = TextRecord.from_png_text(dict(im.text))
+    # the inline image is the same figure at 100 dpi: its width names the same figure
+    assert abs(fig["natural"] - 100 * rec.width_in) <= 0.02 * fig["natural"] + 3, (
+        f"figure {fig['id']}: the inline image ({fig['natural']} px) is not the saved figure "
+        f"({rec.width_in:.2f} in at 100 dpi)")
+    return displayed_text_px(rec.min_font_pt, rec.width_in, fig["shown"]), (
+        f"{rec.min_font_pt:g} pt in {rec.width_in:.2f} in shown at {fig['shown']:.0f} px: "
+        f"{rec.smallest_text!r}")
+
+
+@pytest.mark.parametrize("stem,required", ALL_PAGES)
+def test_figure_text_legible(html_dir, repo_root, layout_cache, stem, required):
+    """The smallest text of every figure is at least MIN_TEXT_PX as the page shows it."""
+    from cuspidal.plotting.legibility import MIN_TEXT_PX
+
+    report = _layout(_page(html_dir, repo_root, stem, required), layout_cache)
+    unnamed = [f["src"] for f in report["figures"] if not f["id"]]
+    assert not unnamed, f"{stem}: inline images outside a named figure (no caption): {unnamed}"
+    small = []
+    for fig in report["figures"]:
+        px, what = _figure_text_px(repo_root, fig)
+        if px < MIN_TEXT_PX:
+            small.append(f"{fig['id']}: {px:.1f} px ({what})")
+    assert not small, (f"{stem}: figures with text under {MIN_TEXT_PX:g} px as displayed:\n  "
+                       + "\n  ".join(small))

@@ -3,7 +3,16 @@
 Every figure of the book goes through :func:`save_figure`, which writes
 ``book/figures/<name>.pdf``, ``.svg`` and ``.png`` (git-ignored, rewritten at
 every execution) with metadata stripped, so that the files are byte-stable
-between runs.  Call :func:`use_book_style` once at the top of a chapter.
+between runs; the PNG carries the figure's smallest font size and its width
+(:mod:`.legibility`), which the browser check of the book turns into pixels
+as displayed.  Call :func:`use_book_style` once at the top of a chapter.
+
+The style is made for the column of the HTML book: a figure :data:`COLUMN_WIDTH`
+inches wide is shown at its natural size (100 dpi), and its smallest text
+(:data:`MIN_FONT_PT`) is then 11 px high.  The one colour key of the book,
+:data:`CUSP_COLOURS` (number of cusp points) and :data:`IK_COLOURS` (number of
+inverse kinematic solutions), is defined here; the explorer's page uses the
+same hues for the same cusp counts (checked by the tests).
 """
 from __future__ import annotations
 
@@ -14,15 +23,24 @@ from pathlib import Path
 import matplotlib as mpl
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.colors import BoundaryNorm, ListedColormap
 from matplotlib.figure import Figure
+from matplotlib.patches import Patch
 
 from .. import paths
 from ..cusps import cusp_points
 from ..nodes import node_points
 from ..regions import workspace_regions
 from ..singularities import critical_curves, singular_curves
+from .legibility import text_record
 
 __all__ = [
+    "COLUMN_WIDTH",
+    "MIN_FONT_PT",
+    "CUSP_COLOURS",
+    "IK_COLOURS",
+    "count_cmap",
+    "count_patches",
     "BOOK_STYLE",
     "use_book_style",
     "save_figure",
@@ -36,6 +54,52 @@ __all__ = [
     "ASPECT_LABEL_GID",
     "REGION_LABEL_GID",
 ]
+
+#: Width of a figure of the book (inches): at the inline 100 dpi, 650 px, inside
+#: the 676 px column of the HTML (:data:`.legibility.COLUMN_PX`), so not scaled.
+COLUMN_WIDTH = 6.5
+#: The smallest font size of the style (tick labels, legends; points): 11 px
+#: at 100 dpi, and at least 9 px for any figure up to 8.3 in wide.
+MIN_FONT_PT = 8.0
+
+#: The colour key of the number of cusp points (blue, orange, green, ... as in
+#: the explorer's families: 0 cusps blue, 2 orange, 4 green), light enough for
+#: the curves drawn over the maps.
+CUSP_COLOURS: dict[int, str] = {0: "#9ecae1", 2: "#fdae6b", 4: "#a1d99b",
+                                6: "#bcbddc", 8: "#fa9fb5"}
+#: The colour key of the number of inverse kinematic solutions (light to dark grey-purple).
+IK_COLOURS: dict[int, str] = {0: "#ffffff", 2: "#dadaeb", 4: "#9e9ac8",
+                              6: "#6a51a3", 8: "#3f007d"}
+
+
+def count_cmap(key: dict[int, str], counts: Iterable[int]) -> tuple[ListedColormap, BoundaryNorm]:
+    """Colour map and norm that paint each of ``counts`` in its colour of ``key``.
+
+    ``counts`` are the values a map shows (e.g. ``(0, 2, 4)`` cusps); use the
+    pair as ``pcolormesh(..., cmap=cmap, norm=norm)``.
+
+    >>> cmap, norm = count_cmap(CUSP_COLOURS, (0, 2, 4))
+    >>> [int(norm(v)) for v in (0, 2, 4)], cmap.N
+    ([0, 1, 2], 3)
+    """
+    values = sorted(int(v) for v in counts)
+    unknown = [v for v in values if v not in key]
+    if not values or unknown:
+        raise ValueError(f"counts must be keys of the colour key {sorted(key)}; got {values}")
+    bounds = [values[0] - 0.5] + [(a + b) / 2 for a, b in zip(values, values[1:])] + [values[-1] + 0.5]
+    cmap = ListedColormap([key[v] for v in values])
+    return cmap, BoundaryNorm(bounds, cmap.N)
+
+
+def count_patches(key: dict[int, str], counts: Iterable[int], unit: str) -> list[Patch]:
+    """Legend patches ``"<n> <unit>"`` for ``counts`` in the colours of ``key``.
+
+    >>> [p.get_label() for p in count_patches(CUSP_COLOURS, (0, 2), "cusps")]
+    ['0 cusps', '2 cusps']
+    """
+    return [Patch(facecolor=key[int(v)], edgecolor="0.5", linewidth=0.5, label=f"{int(v)} {unit}")
+            for v in counts]
+
 
 #: rcParams applied by :func:`use_book_style`.
 BOOK_STYLE: dict[str, object] = {
@@ -74,7 +138,9 @@ def save_figure(fig: Figure, name: str, formats: Iterable[str] = paths.FIGURE_FO
 
     ``name`` is a bare file stem such as ``"fig-1-cusp-points"``.  Returns
     ``{ext: path}``.  The figure is left open so that ``plt.show()`` still
-    displays it in the notebook.
+    displays it in the notebook.  The PNG records the smallest visible font
+    size and the saved width (:func:`.legibility.text_record`, text chunks
+    :data:`.legibility.PNG_KEYS`).
 
     Parameters
     ----------
@@ -85,10 +151,14 @@ def save_figure(fig: Figure, name: str, formats: Iterable[str] = paths.FIGURE_FO
         File extensions (default :data:`cuspidal.paths.FIGURE_FORMATS`).
     """
     written: dict[str, Path] = {}
+    record = text_record(fig).as_png_text()
     with mpl.rc_context({"svg.hashsalt": BOOK_STYLE["svg.hashsalt"]}):
         for ext in formats:
             target = paths.figure_file(name, ext)
-            fig.savefig(target, format=ext, metadata=_METADATA.get(ext))
+            meta = _METADATA.get(ext)
+            if ext == "png":
+                meta = {**meta, **record}
+            fig.savefig(target, format=ext, metadata=meta)
             written[ext] = target
     return written
 
