@@ -4,12 +4,14 @@
 the book goes through it: ``book/figures/<name>.pdf``, ``.svg`` and ``.png``
 with metadata stripped, byte-stable between runs); :mod:`.joint` draws the
 joint-space square, :mod:`.section` the workspace section of one
-manipulator (paper, Figure 5) and :mod:`.robot` the manipulator itself (Figure 3).  Every public name is importable from
+manipulator (paper, Figure 5) and :mod:`.robot` the manipulator itself (Figure 3); :mod:`.legibility` measures a
+figure's smallest text as the book's column shows it.  Every public name is importable from
 ``cuspidal.plotting``.
 """
 from __future__ import annotations
 
 from .joint import aspect_grid, plot_joint_space
+from .legibility import MIN_TEXT_PX, TextRecord, displayed_text_px, text_record
 from .robot import DEFAULT_POSE, link_frames, plot_architecture
 from .section import (
     INSET_CANDIDATES,
@@ -23,18 +25,34 @@ from .style import (
     ASPECT_LABEL_GID,
     ASPECT_PALETTE,
     BOOK_STYLE,
+    COLUMN_WIDTH,
     CROSSING_STYLE,
+    CUSP_COLOURS,
     CUSP_STYLE,
     F1_COLOUR,
     F1_POINT_STYLE,
     F2_COLOURS,
+    IK_COLOURS,
+    MIN_FONT_PT,
     NODE_STYLE,
     REGION_LABEL_GID,
+    count_cmap,
+    count_patches,
     save_figure,
     use_book_style,
 )
 
 __all__ = [
+    "COLUMN_WIDTH",
+    "CUSP_COLOURS",
+    "IK_COLOURS",
+    "MIN_FONT_PT",
+    "MIN_TEXT_PX",
+    "TextRecord",
+    "count_cmap",
+    "count_patches",
+    "displayed_text_px",
+    "text_record",
     "ASPECT_LABEL_GID",
     "ASPECT_PALETTE",
     "BOOK_STYLE",

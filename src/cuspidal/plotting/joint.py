@@ -170,7 +170,7 @@ def _shade_aspects(m: Manipulator, ax, n_grid: int, label_aspects: bool) -> None
         sign = "+" if m.det_jacobian(*centre[v]) > 0 else "\u2212"
         x, y = place[v]
         ax.text(x, float(np.clip(y, -_LABEL_Y_MAX, _LABEL_Y_MAX)), f"A{k + 1} ({sign})",
-                ha="center", va="center", fontsize=9,
+                ha="center", va="center", fontsize=8,
                 color="0.2", zorder=4, clip_on=True, gid=ASPECT_LABEL_GID,
                 bbox=dict(boxstyle="round,pad=0.15", fc="white", ec="0.7", alpha=0.85))
 
@@ -249,6 +249,6 @@ def plot_joint_space(m: Manipulator, ax: Axes | None = None, *, shade_aspects: b
     ax.set_xlabel(r"$\theta_2$")
     ax.set_ylabel(r"$\theta_3$")
     if legend:
-        ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.13),
-                  ncol=2, fontsize=9, frameon=False, handlelength=1.8)
+        ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.2),
+                  ncol=2, frameon=False, handlelength=1.8)
     return ax

@@ -19,6 +19,7 @@ from ..singularities import f1_points
 from ..tolerances import INSET_COST_TOL, TICK_ZERO_TOL, TINY
 from .joint import plot_joint_space
 from .style import (
+    COLUMN_WIDTH,
     CUSP_STYLE,
     F1_POINT_STYLE,
     F2_COLOURS,
@@ -195,7 +196,7 @@ def _tick_text(width: float):
 
 
 def _draw_section(m, ax, *, label_regions, mark_cusps, mark_nodes, box=None,
-                  skip_box=None, outside=None, fontsize=11, span=None):
+                  skip_box=None, outside=None, fontsize=9, span=None):
     """Draw the section layers into ``ax``; returns the legend handles."""
     handles = []
     markers = [np.empty((0, 2))]
@@ -311,8 +312,8 @@ def plot_section(m: Manipulator, ax: Axes | None = None, *, label_regions: bool 
         ax.cuspidal_inset = _draw_inset(m, ax, box, inset_bounds, label_regions=label_regions,
                                         mark_cusps=mark_cusps, mark_nodes=mark_nodes)
     if legend:
-        ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.13),
-                  ncol=2, fontsize=9, frameon=False)
+        ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.2),
+                  ncol=2, frameon=False)
     return ax
 
 
@@ -331,7 +332,7 @@ def _inset_box(m: Manipulator, inset) -> tuple[float, float, float, float] | Non
 def _draw_inset(m: Manipulator, ax, box, bounds, **marks):
     """Draw the zoom inset of ``box`` at ``bounds`` (axes fraction) of ``ax``; return it."""
     ins = ax.inset_axes(bounds)
-    _draw_section(m, ins, box=box, fontsize=9, span=max(box[1] - box[0], box[3] - box[2]), **marks)
+    _draw_section(m, ins, box=box, fontsize=8, span=max(box[1] - box[0], box[3] - box[2]), **marks)
     ins.set_xlim(box[0], box[1])
     ins.set_ylim(box[2], box[3])
     ins.axhline(0.0, color="0.8", linewidth=0.6, zorder=1)
@@ -354,7 +355,7 @@ def param_text(m: Manipulator) -> str:
 def plot_manipulator(m: Manipulator, name: str | None = None, title: str | None = None, *,
                      inset: str | tuple[float, float, float, float] | None = "auto",
                      inset_bounds: str | tuple[float, float, float, float] = "auto",
-                     figsize: tuple[float, float] = (10, 5.3)) -> Figure:
+                     figsize: tuple[float, float] = (COLUMN_WIDTH, 3.6)) -> Figure:
     """A Figure with the joint space and the section side by side (Figure 5 style).
 
     Parameters

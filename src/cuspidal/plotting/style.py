@@ -103,14 +103,18 @@ def count_patches(key: dict[int, str], counts: Iterable[int], unit: str) -> list
 
 #: rcParams applied by :func:`use_book_style`.
 BOOK_STYLE: dict[str, object] = {
-    "figure.figsize": (6.4, 4.8),
+    "figure.figsize": (COLUMN_WIDTH, 4.0),
     "figure.dpi": 100,
     "savefig.dpi": 200,
     "savefig.bbox": "tight",
-    "font.size": 11,
-    "axes.titlesize": 12,
-    "axes.labelsize": 11,
-    "legend.fontsize": 9,
+    "font.size": 9,
+    "axes.titlesize": 9.5,
+    "axes.labelsize": 9,
+    "xtick.labelsize": MIN_FONT_PT,
+    "ytick.labelsize": MIN_FONT_PT,
+    "legend.fontsize": MIN_FONT_PT,
+    "legend.title_fontsize": 9,
+    "figure.titlesize": 10,
     "axes.grid": False,
     "lines.linewidth": 1.5,
     "image.cmap": "viridis",
