@@ -38,6 +38,8 @@ from .style import (
     REGION_LABEL_GID,
     count_cmap,
     count_patches,
+    grid_legend,
+    panel_grid,
     save_figure,
     use_book_style,
 )
@@ -51,6 +53,8 @@ __all__ = [
     "TextRecord",
     "count_cmap",
     "count_patches",
+    "grid_legend",
+    "panel_grid",
     "displayed_text_px",
     "text_record",
     "ASPECT_LABEL_GID",

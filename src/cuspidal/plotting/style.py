@@ -41,6 +41,8 @@ __all__ = [
     "IK_COLOURS",
     "count_cmap",
     "count_patches",
+    "panel_grid",
+    "grid_legend",
     "BOOK_STYLE",
     "use_book_style",
     "save_figure",
@@ -99,6 +101,39 @@ def count_patches(key: dict[int, str], counts: Iterable[int], unit: str) -> list
     """
     return [Patch(facecolor=key[int(v)], edgecolor="0.5", linewidth=0.5, label=f"{int(v)} {unit}")
             for v in counts]
+
+
+def panel_grid(n: int, *, ncols: int = 2, panel_height: float = 2.7,
+               **subplots_kw) -> tuple[Figure, list, object | None]:
+    """``n`` panels on a grid ``ncols`` wide, the figure as wide as the column.
+
+    Multi-panel maps are laid out in rows of ``ncols`` (rather than one row
+    wider than the column, whose text the page would shrink).  Returns the
+    figure, the ``n`` axes and the first spare cell of the grid (its axis off,
+    for :func:`grid_legend`), or ``None`` when the grid is full.
+
+    >>> fig, axes, spare = panel_grid(3)
+    >>> len(axes), spare is not None, fig.get_size_inches().tolist()
+    (3, True, [6.5, 5.4])
+    >>> plt.close(fig)
+    """
+    if n < 1 or ncols < 1:
+        raise ValueError(f"n and ncols must be >= 1; got n={n}, ncols={ncols}")
+    rows = -(-n // ncols)
+    fig, grid = plt.subplots(rows, ncols, figsize=(COLUMN_WIDTH, rows * panel_height),
+                             layout="constrained", squeeze=False, **subplots_kw)
+    cells = list(grid.ravel())
+    for spare in cells[n:]:
+        spare.set_axis_off()
+    return fig, cells[:n], (cells[n] if len(cells) > n else None)
+
+
+def grid_legend(fig: Figure, handles: list, spare=None, *, ncol: int = 2, **kw):
+    """One legend for the panels of :func:`panel_grid`: in the spare cell, else below."""
+    if spare is not None:
+        return spare.legend(handles=handles, loc="center", frameon=False, **kw)
+    return fig.legend(handles=handles, loc="outside lower center", ncol=ncol,
+                      frameon=False, **kw)
 
 
 #: rcParams applied by :func:`use_book_style`.
