@@ -10,9 +10,10 @@ as displayed.  Call :func:`use_book_style` once at the top of a chapter.
 The style is made for the column of the HTML book: a figure :data:`COLUMN_WIDTH`
 inches wide is shown at its natural size (100 dpi), and its smallest text
 (:data:`MIN_FONT_PT`) is then 11 px high.  The one colour key of the book,
-:data:`CUSP_COLOURS` (number of cusp points) and :data:`IK_COLOURS` (number of
-inverse kinematic solutions), is defined here; the explorer's page uses the
-same hues for the same cusp counts (checked by the tests).
+:data:`CUSP_COLOURS` (number of cusp points), :data:`CLASS_COLOURS` (the
+classes of Table 4) and :data:`IK_COLOURS` (number of inverse kinematic
+solutions), is defined here; the explorer's page uses the same colours for the
+same classes (checked by the tests).
 """
 from __future__ import annotations
 
@@ -39,6 +40,7 @@ __all__ = [
     "MIN_FONT_PT",
     "CUSP_COLOURS",
     "IK_COLOURS",
+    "CLASS_COLOURS",
     "count_cmap",
     "count_patches",
     "panel_grid",
@@ -69,6 +71,13 @@ MIN_FONT_PT = 8.0
 #: the curves drawn over the maps.
 CUSP_COLOURS: dict[int, str] = {0: "#9ecae1", 2: "#fdae6b", 4: "#a1d99b",
                                 6: "#bcbddc", 8: "#fa9fb5"}
+#: The colour key of the classes ``(cusps, IK solutions at most, generic)`` of the
+#: paper's Table 4 and of the explorer's map (its ``FAMILY_COLORS``, the same
+#: colours): the hue of the number of cusps, darker when generic with 4 cusps
+#: or quaternary with none.
+CLASS_COLOURS: dict[tuple[int, int, bool], str] = {
+    (0, 2, True): "#9ecae1", (0, 4, True): "#3182bd", (2, 4, False): "#fdae6b",
+    (4, 4, True): "#31a354", (4, 4, False): "#a1d99b"}
 #: The colour key of the number of inverse kinematic solutions (light to dark grey-purple).
 IK_COLOURS: dict[int, str] = {0: "#ffffff", 2: "#dadaeb", 4: "#9e9ac8",
                               6: "#6a51a3", 8: "#3f007d"}
