@@ -41,6 +41,7 @@ __all__ = [
     "CUSP_COLOURS",
     "IK_COLOURS",
     "CLASS_COLOURS",
+    "SURFACE_COLOURS",
     "count_cmap",
     "count_patches",
     "panel_grid",
@@ -78,6 +79,11 @@ CUSP_COLOURS: dict[int, str] = {0: "#9ecae1", 2: "#fdae6b", 4: "#a1d99b",
 CLASS_COLOURS: dict[tuple[int, int, bool], str] = {
     (0, 2, True): "#9ecae1", (0, 4, True): "#3182bd", (2, 4, False): "#fdae6b",
     (4, 4, True): "#31a354", (4, 4, False): "#a1d99b"}
+#: Colours of the level-3 surfaces of the CAD drawn over those maps (keys: the
+#: names of :mod:`cuspidal.surfaces`): dark, and of other hues than the fills.
+SURFACE_COLOURS: dict[str, str] = {
+    "disc_S": "#6a3d9a", "lead_S": "#8c510a", "cusp_on_z0_plus": "#01665e",
+    "cusp_on_z0_minus": "#d7301f", "A_zero": "#e7298a"}
 #: The colour key of the number of inverse kinematic solutions (light to dark grey-purple).
 IK_COLOURS: dict[int, str] = {0: "#ffffff", 2: "#dadaeb", 4: "#9e9ac8",
                               6: "#6a51a3", 8: "#3f007d"}
