@@ -83,7 +83,7 @@ CLASS_COLOURS: dict[tuple[int, int, bool], str] = {
 #: names of :mod:`cuspidal.surfaces`): dark, and of other hues than the fills.
 SURFACE_COLOURS: dict[str, str] = {
     "disc_S": "#6a3d9a", "lead_S": "#8c510a", "cusp_on_z0_plus": "#01665e",
-    "cusp_on_z0_minus": "#d7301f", "A_zero": "#e7298a"}
+    "cusp_on_z0_minus": "#d7301f", "A_zero": "#08306b"}
 #: The colour key of the number of inverse kinematic solutions (light to dark grey-purple).
 IK_COLOURS: dict[int, str] = {0: "#ffffff", 2: "#dadaeb", 4: "#9e9ac8",
                               6: "#6a51a3", 8: "#3f007d"}
