@@ -16,6 +16,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from ..kinematics import Manipulator, check_manipulator, fk, mdh_transform
+from .style import COLUMN_WIDTH
 
 __all__ = ["DEFAULT_POSE", "link_frames", "plot_architecture"]
 
@@ -24,6 +25,7 @@ DEFAULT_POSE = (0.0, -math.pi / 3, math.pi / 2)
 
 _LINK = dict(color="0.15", lw=4.0, solid_capstyle="round", zorder=5)
 _AXIS = dict(color="0.45", lw=1.0, ls=(0, (6, 3)), zorder=1)
+_JOINT = dict(color="0.72", lw=11.0, solid_capstyle="butt", zorder=4)
 _X, _Z = "C3", "C0"  # colours of the x and z axes of the frames
 
 
@@ -58,7 +60,9 @@ def plot_architecture(m: Manipulator, theta: Sequence[float] = DEFAULT_POSE, ax=
     ``z2``), ``r2`` (along ``z2``), ``d3`` (along ``x2``, from ``z2`` to
     ``z3``), ``d4`` (along ``x3``, to the end point ``P``).  Joint axes ``z1, z2, z3`` are dashed,
     the ``x`` (red) and ``z`` (blue) axes of frames 1-3 drawn at their
-    origins, the twists ``alpha2, alpha3`` written at the joints.
+    origins, the joints drawn as cylinders on their axes, each length written once
+    on its link and each twist ``alpha2, alpha3`` once, away from the ``z``
+    labels (``alpha2`` past the foot of ``d2``, ``alpha3`` below joint 3).
 
     Parameters
     ----------
@@ -75,7 +79,7 @@ def plot_architecture(m: Manipulator, theta: Sequence[float] = DEFAULT_POSE, ax=
     if not np.allclose(end, fk(m, np.asarray(theta, dtype=float))):
         raise RuntimeError("the DH frames disagree with the forward kinematics (2)")
     if ax is None:
-        fig = plt.figure(figsize=(7.0, 5.0))
+        fig = plt.figure(figsize=(COLUMN_WIDTH, 4.8))
         ax = fig.add_subplot(projection="3d")
     else:
         fig = ax.figure
@@ -93,25 +97,29 @@ def plot_architecture(m: Manipulator, theta: Sequence[float] = DEFAULT_POSE, ax=
     for o, z in ((o1, z1), (o2, z2), (o3, z3)):  # joint axes
         seg = np.array([o - 1.6 * size * z, o + 1.6 * size * z])
         ax.plot(*seg.T, **_AXIS)
+    for o, z in ((o1, z1), (o2, z2), (o3, z3)):  # the joints: cylinders on their axes
+        ax.plot(*np.array([o - 0.22 * size * z, o + 0.22 * size * z]).T, **_JOINT)
     for n, (o, x, z) in enumerate(((o1, x1, z1), (o2, x2, z2), (o3, x3, z3)), start=1):
         ax.quiver(*o, *(size * x), color=_X, lw=1.6, arrow_length_ratio=0.25, zorder=8)
         ax.quiver(*o, *(size * z), color=_Z, lw=1.6, arrow_length_ratio=0.25, zorder=8)
-        # x_n lies along the next link: its label beside the arrow, on the side of +z_n
-        _label(ax, o + 0.8 * size * x + 0.3 * size * z, f"$x_{n}$", color=_X, fontsize=10)
-        _label(ax, o + 1.25 * size * z, f"$z_{n}$", color=_Z, fontsize=10)
-    # parameters on their links
-    _label(ax, (o1 + foot) / 2, "$d_2$", offset=-0.25 * size * z1)
-    _label(ax, (foot + o2) / 2, "$r_2$", offset=-0.3 * size * x1)
-    _label(ax, (o2 + o3) / 2, "$d_3$", offset=-0.3 * size * z2)
-    _label(ax, (o3 + end) / 2, "$d_4$", offset=-0.3 * size * z3)
+        # x_n lies along the next link: its label near the arrow's tip, on the side
+        # of +z_n; the link's length on the other side (-z_n), further along
+        _label(ax, o + 0.6 * size * x + 0.35 * size * z, f"$x_{n}$", color=_X, fontsize=10)
+        _label(ax, o + 1.3 * size * z, f"$z_{n}$", color=_Z, fontsize=10)
+    # each length once, on its link; each twist once: alpha2 past the foot of d2
+    # (the twist about x1), alpha3 on z3 below its joint (away from the z labels)
+    _label(ax, (o1 + foot) / 2, "$d_2$", offset=-0.4 * size * z1)
+    _label(ax, (foot + o2) / 2, "$r_2$", offset=-0.35 * size * x1)
+    _label(ax, (o2 + o3) / 2, "$d_3$", offset=-0.35 * size * z2)
+    _label(ax, (o3 + end) / 2, "$d_4$", offset=-0.35 * size * z3)
     _label(ax, end, "P", offset=0.3 * size * x3, color="C1")
-    _label(ax, o2 + 1.75 * size * z2, r"$\alpha_2$", fontsize=11, color="0.3")
-    _label(ax, o3 + 1.75 * size * z3, r"$\alpha_3$", fontsize=11, color="0.3")
+    _label(ax, foot + 0.4 * size * x1 - 0.35 * size * z1, r"$\alpha_2$", fontsize=11, color="0.3")
+    _label(ax, o3 - 0.75 * size * z3, r"$\alpha_3$", fontsize=11, color="0.3")
     ax.text2D(0.02, 0.02, "$\\alpha_2=-90^\\circ$: $z_1\\to z_2$ about $x_1$;   "
               "$\\alpha_3=+90^\\circ$: $z_2\\to z_3$ about $x_2$;   dashed: joint axes",
               transform=ax.transAxes, fontsize=9)
     allp = np.vstack([pts, o1 + 1.6 * size * z1, o1 - 1.6 * size * z1,
-                      o2 + 1.75 * size * z2, o3 + 1.75 * size * z3])
+                      o2 + 1.4 * size * z2, o3 + 1.4 * size * z3])
     lo, hi = allp.min(0), allp.max(0)
     mid, half = (lo + hi) / 2, 0.42 * (hi - lo).max() + 0.1 * size
     ax.set_xlim(mid[0] - half, mid[0] + half)

@@ -205,13 +205,15 @@ def save_figure(fig: Figure, name: str, formats: Iterable[str] = paths.FIGURE_FO
         File extensions (default :data:`cuspidal.paths.FIGURE_FORMATS`).
     """
     written: dict[str, Path] = {}
-    record = text_record(fig).as_png_text()
+    # the PNG last: the record is measured after the other formats' draws, when a
+    # constrained layout has settled as it will be shown inline
+    order = sorted(formats, key=lambda ext: ext == "png")
     with mpl.rc_context({"svg.hashsalt": BOOK_STYLE["svg.hashsalt"]}):
-        for ext in formats:
+        for ext in order:
             target = paths.figure_file(name, ext)
             meta = _METADATA.get(ext)
             if ext == "png":
-                meta = {**meta, **record}
+                meta = {**meta, **text_record(fig).as_png_text()}
             fig.savefig(target, format=ext, metadata=meta)
             written[ext] = target
     return written
