@@ -337,7 +337,7 @@ def _draw_inset(m: Manipulator, ax, box, bounds, **marks):
     ins.set_ylim(box[2], box[3])
     ins.axhline(0.0, color="0.8", linewidth=0.6, zorder=1)
     ins.tick_params(labelsize=8)
-    ins.xaxis.set_major_locator(MaxNLocator(3))
+    ins.xaxis.set_major_locator(MaxNLocator(2))  # the inset is narrow: two ticks fit
     ins.yaxis.set_major_locator(MaxNLocator(3))
     ins.xaxis.set_major_formatter(FuncFormatter(_tick_text(box[1] - box[0])))
     ins.yaxis.set_major_formatter(FuncFormatter(_tick_text(box[3] - box[2])))
