@@ -281,13 +281,22 @@ def _fold_merge_point(r3=0.3):
 
 def test_offset_degenerate_where_two_folds_merge():
     """On the surface where the singular curves touch (two folds merge) the
-    manipulator is degenerate; 1e-3 away on either side it is not, and the
-    sides differ (aspects or homotopy or regions)."""
+    manipulator is degenerate, with its sides along the normal: their numbers
+    of folds differ, their cusps agree with the direct search; 1e-3 away on
+    either side it is not degenerate, and the sides differ (aspects or
+    homotopy or regions)."""
+    from cuspidal.singular.offset_arcs import folds
+
     a, b, lo, hi = _fold_merge_point()
     for s in (lo, hi):
         c = classify(tuple((1 - s) * a + s * b) + (0.3,))
         assert c.degenerate == FOLD_MERGE and c.surfaces_on[0] == FOLD_MERGE
-        assert c.sides is None and "not known in closed form" in c.sides_note
+        assert c.sides is not None and "numbers of folds" in c.sides_note
+        nf = [len(folds(Manipulator(x.d3, x.d4, x.r2, r3=x.r3)).theta3) for x in c.sides]
+        assert nf[0] != nf[1]
+        for x in c.sides:
+            assert x.surfaces_on == ()
+            assert x.n_cusps == offset_cusp_reversals(Manipulator(x.d3, x.d4, x.r2, r3=x.r3))
     left = classify(tuple((1 - (lo - 1e-3)) * a + (lo - 1e-3) * b) + (0.3,))
     right = classify(tuple((1 - (hi + 1e-3)) * a + (hi + 1e-3) * b) + (0.3,))
     assert left.degenerate is None and right.degenerate is None
@@ -296,13 +305,29 @@ def test_offset_degenerate_where_two_folds_merge():
 
 def test_offset_singular_line_family_is_degenerate_or_unresolved():
     """d4^2 = d3^2 + r2^2 (here 0.5^2 = 0.3^2 + 0.4^2 to rounding): a whole line
-    theta3 = const is singular; never a silent count."""
+    theta3 = const is singular; never a silent count: degenerate (or the point
+    itself unresolved), with the sides just off the surface, on opposite sides
+    by exact signs, and their cusps as the direct search counts them."""
+    from fractions import Fraction
+
     try:
         c = classify((0.3, 0.5, 0.4, 0.3))
     except UnresolvedError as exc:
         assert "r3 != 0" in str(exc)
+        on, sides = exc.surfaces_on, exc.sides
     else:
+        on, sides = c.surfaces_on, c.sides
         assert c.degenerate == LINE_FAMILY
+    assert on[0] == LINE_FAMILY and sides is not None
+
+    def p(x):
+        d3, d4, r2 = (Fraction(v) for v in (x.d3, x.d4, x.r2))
+        return d4 * d4 - d3 * d3 - r2 * r2
+
+    assert p(sides[0]) < 0 < p(sides[1])
+    for x in sides:
+        assert x.surfaces_on == () and x.r3 == 0.3
+        assert x.n_cusps == offset_cusp_reversals(Manipulator(x.d3, x.d4, x.r2, r3=x.r3))
 
 
 @pytest.mark.parametrize("key,r3", diagonal_grid(sorted(PRINTED) + ["c"], [0.05, 0.3, 1.0]))

@@ -8,16 +8,23 @@ degeneracy is read from the manipulator's own critical curves
 """
 from __future__ import annotations
 
-from cuspidal.base.tolerances import SUPPORTED_MAX, SUPPORTED_MIN
+from dataclasses import replace
+from fractions import Fraction
+
+import numpy as np
+
+from cuspidal.base.tolerances import SIDE_DISTANCES, SUPPORTED_MAX, SUPPORTED_MIN
 from cuspidal.classification.result import Classification, UnresolvedError
 from cuspidal.features.aspects import aspects
 from cuspidal.features.cusps import count_cusps
 from cuspidal.model.kinematics import Manipulator
+from cuspidal.singular.offset_arcs import folds
 from cuspidal.singular.singularities import homotopy_class, is_generic, singular_curves
-from cuspidal.workspace.offset_degeneracy import offset_events
+from cuspidal.workspace.offset_degeneracy import FOLD_MERGE, LINE_FAMILY, offset_events
+from cuspidal.workspace.offset_pieces import fold_merge_normal
 from cuspidal.workspace.regions import workspace_regions
 
-__all__ = ["check_offset_supported", "OFFSET_SIDES_NOTE", "classify_offset"]
+__all__ = ["check_offset_supported", "OFFSET_SIDES_NOTE", "classify_offset", "offset_sides"]
 
 
 def check_offset_supported(r3: float) -> None:
@@ -33,7 +40,7 @@ def check_offset_supported(r3: float) -> None:
                          f"floating-point computations are not trustworthy); got {r3!r}")
 
 
-#: The note of a degenerate manipulator with an offset (no sides are computed).
+#: The note of a degenerate manipulator with an offset whose event has no known normal.
 OFFSET_SIDES_NOTE = ("r3 != 0: no sides computed (the separating surfaces of the four-parameter "
                      "family are not known in closed form)")
 
@@ -47,7 +54,36 @@ def _unresolved_offset(m: Manipulator, problem: str, events: tuple[str, ...]):
 
 
 def classify_offset(m: Manipulator) -> Classification:
-    """The classification of ``m`` with ``r3 != 0`` (no sides: see :data:`OFFSET_SIDES_NOTE`)."""
+    """The classification of ``m`` with ``r3 != 0``.
+
+    On an event of :func:`~cuspidal.workspace.offset_degeneracy.offset_events`
+    with a known normal (:data:`~cuspidal.workspace.offset_degeneracy.LINE_FAMILY`,
+    :data:`~cuspidal.workspace.offset_degeneracy.FOLD_MERGE`) the classifications
+    just off it on both sides are given (:func:`offset_sides`), as for ``r3 = 0``;
+    where the point itself cannot be resolved, the :class:`UnresolvedError` names
+    the event and carries (and summarises) the sides.  For the other events the
+    sides are not computed (:data:`OFFSET_SIDES_NOTE`).
+    """
+    try:
+        c, events = _classify_offset_point(m)
+    except UnresolvedError as exc:
+        if not exc.surfaces_on:
+            raise
+        sides, note = offset_sides(m, exc.surfaces_on)
+        text = str(exc)
+        if sides is None:
+            raise UnresolvedError(f"{text}; sides: {note}", surfaces_on=exc.surfaces_on) from None
+        text += ("; just off the event: p < 0: " + sides[0].summary()
+                 + "; p > 0: " + sides[1].summary() + f" ({note})")
+        raise UnresolvedError(text, surfaces_on=exc.surfaces_on, sides=sides) from None
+    if not events:
+        return c
+    sides, note = offset_sides(m, events)
+    return replace(c, sides=sides, sides_note=note)
+
+
+def _classify_offset_point(m: Manipulator) -> tuple[Classification, tuple[str, ...]]:
+    """The classification of ``m`` itself (no sides) and its events."""
     try:
         events = offset_events(m)
     except (RuntimeError, ValueError) as exc:  # the arcs or pieces could not be built
@@ -62,6 +98,97 @@ def classify_offset(m: Manipulator) -> Classification:
     if n_cusps > 0 and regions.n_ik_max < 4:
         _unresolved_offset(m, "it has cusps but no region with four solutions was found", events)
     homotopy = homotopy_class(singular_curves(m)) if generic and regions.n_ik_max == 4 else None
-    return Classification.from_parts(m, n_cusps=n_cusps, regions=regions, asp=asp, generic=generic,
-                                     homotopy=homotopy, surfaces_on=events, sides=None,
-                                     sides_note=OFFSET_SIDES_NOTE if events else None, r3=m.r3)
+    c = Classification.from_parts(m, n_cusps=n_cusps, regions=regions, asp=asp, generic=generic,
+                                  homotopy=homotopy, surfaces_on=events, sides=None,
+                                  sides_note=OFFSET_SIDES_NOTE if events else None, r3=m.r3)
+    return c, events
+
+
+# --- the sides of an event ------------------------------------------------------
+
+def _line_value(q) -> Fraction:
+    """``p = d4^2 - d3^2 - r2^2`` at ``q = (d3, d4, r2, r3)``, exactly (rationals)."""
+    d3, d4, r2 = (Fraction(float(v)) for v in q[:3])
+    return d4 * d4 - d3 * d3 - r2 * r2
+
+
+def _n_folds(q) -> int:
+    """The number of folds (odd multiplicity, isolated exactly) of ``q``."""
+    f = folds(Manipulator(*q))
+    return int(np.sum(f.multiplicity % 2 == 1))
+
+
+def _event_normals(m: Manipulator, event: str) -> list:
+    """``(unit normal in (d3, d4, r2, r3), certificate, what p is)`` for ``event``.
+
+    The certificate ``cert(q_minus, q_plus)`` is true when the two points are
+    certified to lie on the two sides: the exact sign of ``p`` for the line
+    family; for two folds merging, different numbers of folds (isolated
+    exactly), so the segment crosses the fold-merge surface.  Next to the line
+    family ``F`` has a near double zero (``A = D = 0`` there) without two folds
+    merging: the fold count is the same on both sides of ``d4^2 = d3^2 +
+    r2^2``, and the line family's normal is tried second.  Empty for an event
+    without a known normal.
+    """
+    g = np.array([-m.d3, m.d4, -m.r2, 0.0])
+    line = (g / np.linalg.norm(g), lambda a, b: _line_value(a) < 0 < _line_value(b),
+            "the surface d4^2 = d3^2 + r2^2, p = d4^2 - d3^2 - r2^2 (sides certified by exact signs)")
+    if event == LINE_FAMILY:
+        return [line]
+    if event == FOLD_MERGE:
+        _, n = fold_merge_normal(m)
+        fold = [] if n is None else [
+            (n, lambda a, b: _n_folds(a) != _n_folds(b),
+             "p = F(theta3*), F the fold function at its critical point theta3* "
+             "(sides certified by their numbers of folds, isolated exactly)")]
+        return fold + [line]
+    return []
+
+
+def _in_range(q) -> bool:
+    return (all(SUPPORTED_MIN <= v <= SUPPORTED_MAX for v in q[:3])
+            and SUPPORTED_MIN <= abs(q[3]) <= SUPPORTED_MAX)
+
+
+def offset_sides(m: Manipulator, events: tuple[str, ...]):
+    """The classifications just off the first event of ``events`` with a known normal.
+
+    The points ``m -+ delta n`` (``n`` the unit normal of the event in
+    ``(d3, d4, r2, r3)``, ``delta`` from
+    :data:`~cuspidal.base.tolerances.SIDE_DISTANCES` times ``min(1, |m|)``, in
+    order) are accepted when they are certified to lie on the two sides of the
+    event (:func:`_event_normals`), both classify and neither is degenerate.
+    The other separating events of the four-parameter family are not known in
+    closed form, so (unlike ``r3 = 0``) a pair does not certify that no other
+    event lies between the two points.
+
+    Returns
+    -------
+    (sides, note)
+        ``sides`` is ``(p < 0 side, p > 0 side)`` or None; ``note`` says how
+        they were found, or why not.
+    """
+    x = np.array([m.d3, m.d4, m.r2, m.r3])
+    scale = min(1.0, float(np.linalg.norm(x)))
+    tried = []
+    for event, (n, certified, what) in ((e, nrm) for e in events for nrm in _event_normals(m, e)):
+        for f in SIDE_DISTANCES:
+            delta = f * scale
+            pts = [tuple(float(v) for v in x - delta * n), tuple(float(v) for v in x + delta * n)]
+            if not all(_in_range(q) for q in pts) or not certified(*pts):
+                tried.append(f"{delta:.0e}: not on both sides")
+                continue
+            try:
+                out = tuple(_classify_offset_point(Manipulator(*q))[0] for q in pts)
+            except UnresolvedError:
+                tried.append(f"{delta:.0e}: unresolved")
+                continue
+            if any(c.surfaces_on for c in out):
+                tried.append(f"{delta:.0e}: a side is degenerate")
+                continue
+            return out, (f"{event}: at distance {delta:.1e} along the normal (in d3, d4, r2, r3) "
+                         f"of p = 0, {what}; other events of the four-parameter family "
+                         "between them are not excluded (not known in closed form)")
+    if not tried:
+        return None, OFFSET_SIDES_NOTE
+    return None, "; ".join(tried)

@@ -62,6 +62,7 @@ __all__ = [
     "breakpoints",
     "monotone_pieces",
     "fold_gap",
+    "fold_merge_normal",
     "crossing_levels",
     "piece_crossings",
 ]
@@ -199,10 +200,21 @@ def fold_gap(m: Manipulator) -> float:
     :data:`~cuspidal.base.tolerances.DEGENERACY_TOL` as the distances of
     :mod:`cuspidal.singular.surfaces` are.  ``inf`` when ``F`` has no critical point.
     """
+    return fold_merge_normal(m)[0]
+
+
+def fold_merge_normal(m: Manipulator) -> tuple[float, np.ndarray | None]:
+    """:func:`fold_gap` and the unit normal of the fold-merge surface there.
+
+    Returns ``(gap, n)``: ``n`` is the unit gradient of ``F(theta*)`` in the
+    parameters ``(d3, d4, r2, r3)`` at the critical point ``theta*`` of
+    :func:`fold_gap` (so ``F(theta*)`` grows along ``n``, to first order), or
+    None when ``F`` has no critical point (``gap = inf``).
+    """
     _require_offset(m)
     crit = trig_roots(_fold_derivative, m, 4)
     if len(crit) == 0:
-        return float("inf")
+        return float("inf"), None
     c3, s3, A, _, D = _parts(m, crit)
     W2 = A * A + m.r3 * m.r3
     F = W2 * D * D - A * A * s3 * s3
@@ -215,7 +227,10 @@ def fold_gap(m: Manipulator) -> float:
     norm = np.linalg.norm(grad, axis=0)
     with np.errstate(divide="ignore", invalid="ignore"):
         dist = np.where(norm > 0, np.abs(F) / norm, np.inf)
-    return float(np.min(dist))
+    k = int(np.argmin(dist))
+    if not np.isfinite(dist[k]):
+        return float("inf"), None
+    return float(dist[k]), grad[:, k] / norm[k]
 
 
 def _fold_derivative(m: Manipulator, th3):

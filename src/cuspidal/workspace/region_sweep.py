@@ -142,6 +142,11 @@ def _sample_bands(m: Manipulator, kern, levels, mids, band_rho):
             samples.append((rr, mids[s], (hi_r - lo_r) * (min(mids[s], SAMPLE_HEIGHT_CAP))))
             owners.append((s, bnd))
     S = np.array(samples, dtype=object if kern.precise else float)
+    if not kern.precise and not np.all(np.isfinite(S)):
+        # a curve point not defined in doubles (with r3 != 0: a fold at D = 0, on the
+        # family d4^2 = d3^2 + r2^2): the sweep fails its checks, not the count's validation
+        raise RuntimeError(f"the critical curves of {m} have points not defined in doubles "
+                           "(a band of the sweep has no finite sample)")
     return owners, S, kern.count(S)
 
 
