@@ -304,7 +304,7 @@ def mp_count_cusps(d3, d4, r2, dps: int = 80) -> int:
 # ---------------------------------------------------------------------------
 # the offset r3 != 0
 # ---------------------------------------------------------------------------
-def offset_cusp_reversals(m, n: int = 400_001) -> int:
+def offset_cusp_reversals(m, n: int = 400_001, t3=None) -> int:
     """Number of cusps of the critical curves of ``m`` (``r3 != 0``), as reversals.
 
     Scans ``theta3``; where ``det J = d4 (A s3 + (A c2 + r3 s2) D)`` can vanish
@@ -313,9 +313,11 @@ def offset_cusp_reversals(m, n: int = 400_001) -> int:
     2x2 rotation, independently of :mod:`cuspidal.singular.offset`), mapped by the
     forward kinematics with ``theta1 = 0``, and the reversals of the image's
     direction along each run are counted (away from ``rho = 0``); twice that
-    (the mirror half ``z < 0``).
+    (the mirror half ``z < 0``).  ``t3``: the increasing scan of ``[-pi, pi]``
+    itself, if given (``n`` is then its length).
     """
-    t3 = np.linspace(-np.pi, np.pi, n)
+    t3 = np.linspace(-np.pi, np.pi, n) if t3 is None else np.asarray(t3, dtype=float)
+    n = len(t3)
     c3, s3 = np.cos(t3), np.sin(t3)
     A, B = m.d3 + m.d4 * c3, m.r2 + m.d4 * s3
     D = m.d3 * s3 - m.r2 * c3

@@ -339,3 +339,188 @@ def test_scan_2000_points():
     assert fig["worst_time"] < TIME_BOUND, fig
     assert fig["unresolved"] == 0, failures
     assert fig["answered"] + fig["out_of_range"] == fig["tried"]
+
+
+# --- the seeded near-event scan with an offset r3 != 0 (issue 21) --------------------
+
+from fractions import Fraction  # noqa: E402
+
+from cuspidal import cusp_points  # noqa: E402
+from cuspidal.singular.offset_arcs import folds  # noqa: E402
+from cuspidal.workspace.offset_degeneracy import FOLD_MERGE  # noqa: E402
+
+from ._brute import mp_count_ik, offset_cusp_reversals  # noqa: E402
+
+#: The relative distances from an event at which the offset scan draws points.
+OFFSET_DISTANCES = (0.0, 1e-9, 1e-7, 1e-5, 1e-3)
+
+
+def _signed_r3(rng) -> float:
+    return float(rng.choice((-1.0, 1.0)) * 10.0 ** rng.uniform(-1.5, 0.5))
+
+
+def _bisect_r3(fn, d3, d4, r2, rng):
+    """An ``r3`` in (1e-3, 10) where the integer ``fn(Manipulator)`` changes (bisection), or None."""
+    grid = np.geomspace(1e-3, 10.0, 40)
+    vals = [fn(Manipulator(d3, d4, r2, r3=g)) for g in grid]
+    ks = [k for k in range(len(grid) - 1) if vals[k] != vals[k + 1]]
+    if not ks:
+        return None
+    k = ks[rng.integers(len(ks))]
+    a, b = grid[k], grid[k + 1]
+    for _ in range(80):
+        mid = 0.5 * (a + b)
+        if mid in (a, b):
+            break
+        a, b = (mid, b) if fn(Manipulator(d3, d4, r2, r3=mid)) == vals[k] else (a, mid)
+    return float(a)
+
+
+def _n_upper_cusps(m):
+    cp = cusp_points(m)
+    return int(np.sum(cp.points[:, 1] >= 0.0)) if len(cp) else 0
+
+
+def offset_draws(rng, n: int, kinds=None, distances=OFFSET_DISTANCES) -> list[tuple[str, tuple]]:
+    """``n`` seeded draws per kind, on and near every event with ``r3 != 0``:
+    ``A_0`` (``d4^2 = d3^2 + r2^2``, ``d4 = hypot(d3, r2)`` and exact Pythagorean
+    triples), ``d4 = d3``, folds merging and cusps merging (``r3`` at a change of
+    the exact number of folds, of the number of cusps), ``|r3|`` at both ends of
+    the supported range, a length at an end of the range; at the relative
+    ``distances`` (:data:`OFFSET_DISTANCES`); only the ``kinds`` named, if given."""
+    out = []
+
+    def near(kind, q, k):  # parameter k moved by each relative distance
+        for e in distances:
+            p = list(q)
+            p[k] = float(p[k] * (1.0 + rng.choice((-1.0, 1.0)) * e))
+            out.append((kind, tuple(p)))
+
+    for _ in range(n):
+        d3, r2 = (float(v) for v in 10.0 ** rng.uniform(-1, 0.5, 2))
+        near("A_0", (d3, float(np.hypot(d3, r2)), r2, _signed_r3(rng)), 1)
+        s = 2.0 ** int(rng.integers(-3, 2))
+        out.append(("A_0 exact triple", (3 * s, 5 * s, 4 * s, _signed_r3(rng))))
+        d3, r2 = (float(v) for v in 10.0 ** rng.uniform(-1, 0.5, 2))
+        near("d4 = d3", (d3, d3, r2, _signed_r3(rng)), 1)
+        d3, d4, r2 = (float(v) for v in 10.0 ** rng.uniform(-1, 0.5, 3))
+        for kind, fn in (("folds merge", lambda m: len(folds(m).theta3)),
+                         ("cusps merge", _n_upper_cusps)):
+            r3 = _bisect_r3(fn, d3, d4, r2, rng)
+            if r3 is not None:
+                near(kind, (d3, d4, r2, r3), 3)
+        d3, d4, r2 = (float(v) for v in 10.0 ** rng.uniform(-1, 0.5, 3))
+        sign = float(rng.choice((-1.0, 1.0)))
+        out.append(("|r3| = SUPPORTED_MIN", (d3, d4, r2, sign * SUPPORTED_MIN)))
+        out.append(("|r3| = SUPPORTED_MAX", (d3, d4, r2, sign * SUPPORTED_MAX)))
+        p = [float(v) for v in 10.0 ** rng.uniform(-1, 0.5, 3)]
+        p[int(rng.integers(3))] = float(rng.choice((SUPPORTED_MIN, SUPPORTED_MAX)))
+        out.append(("a length at an end", (*p, _signed_r3(rng))))
+    return [d for d in out if kinds is None or d[0] in kinds]
+
+
+def _reversals(m) -> int:
+    """The direct search of :func:`tests._brute.offset_cusp_reversals` on a refined
+    scan, where the default one disagrees: five times finer, and 10^6 samples within
+    1e-2 of ``theta3* = atan2(-r2, -d3)`` (where ``A = D = 0`` on A_0: next to A_0 a
+    whole critical curve is the image of a ``theta3``-interval as narrow as the
+    distance to A_0, which the default scan steps over)."""
+    line = np.arctan2(-m.r2 / m.d4, -m.d3 / m.d4)
+    t3 = np.concatenate([np.linspace(-np.pi, np.pi, 2_000_001),
+                         np.clip(line + np.linspace(-1e-2, 1e-2, 1_000_000), -np.pi, np.pi)])
+    return offset_cusp_reversals(m, t3=np.unique(t3))
+
+
+def _check_answer(c, sides=None) -> str | None:
+    """A classification checked by independent routes: its cusps against the direct
+    search of reversals, its regions' counts against the mpmath IK count of each
+    region's sample.  For a degenerate point (``sides`` given) the cusps of the point
+    itself may be those of either side, as at ``r3 = 0``.  None if they agree."""
+    m = Manipulator(c.d3, c.d4, c.r2, r3=c.r3)
+    if c.n_cusps != offset_cusp_reversals(m):
+        want = _reversals(m)
+        ok = {c.n_cusps} | ({x.n_cusps for x in sides} if sides else set())
+        if want not in ok:
+            return f"cusps {c.n_cusps} != {want} (reversals)"
+    regions = workspace_regions(m)
+    got = [mp_count_ik(m, *r.sample) for r in regions.regions]
+    if got != [r.n_ik for r in regions.regions]:
+        return f"region counts {[r.n_ik for r in regions.regions]} != {got} (mpmath)"
+    return None
+
+
+def _check_sides(on, sides) -> str | None:
+    """The sides of a degenerate answer: on the two sides of the named event
+    (exact signs of ``p``, or different numbers of folds) and each checked."""
+    def p(x):
+        d3, d4, r2 = (Fraction(v) for v in (x.d3, x.d4, x.r2))
+        return d4 * d4 - d3 * d3 - r2 * r2
+
+    def nf(x):
+        return len(folds(Manipulator(x.d3, x.d4, x.r2, r3=x.r3)).theta3)
+
+    if not (p(sides[0]) < 0 < p(sides[1]) or (FOLD_MERGE in on and nf(sides[0]) != nf(sides[1]))):
+        return "the sides are not certified on two sides of the event"
+    for x in sides:
+        if x.surfaces_on:
+            return "a side is degenerate"
+        bad = _check_answer(x)
+        if bad:
+            return "side: " + bad
+    return None
+
+
+def offset_scan(draws) -> tuple[dict, list]:
+    """Classify every draw; the figures (tried, answered = certified, degenerate with
+    sides, degenerate without sides, unresolved, errors, wrong, worst time) and the
+    failures.  Every answer and every side is checked by :func:`_check_answer`."""
+    fig = {"tried": 0, "answered": 0, "degenerate": 0, "degenerate_no_sides": 0,
+           "unresolved": 0, "errors": 0, "wrong": 0, "worst_time": 0.0}
+    failures = []
+    for kind, q in draws:
+        fig["tried"] += 1
+        t0 = time.perf_counter()
+        bad = None
+        try:
+            c = classify(Manipulator(*q[:3], r3=q[3]))
+        except UnresolvedError as exc:
+            if exc.surfaces_on and exc.sides is not None:
+                fig["degenerate"] += 1  # the point itself unresolved, its event and sides given
+                bad = _check_sides(exc.surfaces_on, exc.sides)
+            else:
+                fig["unresolved"] += 1
+                failures.append((kind, q, str(exc)[:200]))
+        except Exception as exc:  # noqa: BLE001 - counted, the scan goes on
+            fig["errors"] += 1
+            failures.append((kind, q, f"{type(exc).__name__}: {str(exc)[:200]}"))
+        else:
+            if c.surfaces_on and c.sides is not None:
+                fig["degenerate"] += 1
+                bad = _check_sides(c.surfaces_on, c.sides)
+            elif c.surfaces_on:
+                fig["degenerate_no_sides"] += 1
+            else:
+                fig["answered"] += 1
+            bad = bad or _check_answer(c, c.sides)
+        fig["worst_time"] = max(fig["worst_time"], time.perf_counter() - t0)
+        if bad:
+            fig["wrong"] += 1
+            failures.append((kind, q, bad))
+    return fig, failures
+
+
+@pytest.mark.parametrize("n,kinds,distances", [
+    (1, ("A_0", "A_0 exact triple", "folds merge"), (0.0,)),
+    pytest.param(4, ("A_0", "A_0 exact triple", "d4 = d3", "folds merge", "|r3| = SUPPORTED_MIN"),
+                 OFFSET_DISTANCES, marks=pytest.mark.slow)])
+def test_offset_scan_every_draw_answered(n, kinds, distances):
+    """With r3 != 0, on and near A_0 (a singular line), d4 = d3, two folds merging and
+    |r3| at the small end of the range: every draw is a certified classification or
+    degenerate with its event and both sides; every count (the point's, the sides')
+    agrees with the direct search of cusps and the mpmath IK count of each region."""
+    fig, failures = offset_scan(offset_draws(np.random.default_rng(21), n, kinds, distances))
+    assert fig["tried"] >= 3
+    assert fig["errors"] == fig["wrong"] == fig["unresolved"] == 0, (fig, failures)
+    assert fig["degenerate_no_sides"] == 0, (fig, failures)
+    assert fig["answered"] + fig["degenerate"] == fig["tried"]
+    assert fig["worst_time"] < 2 * TIME_BOUND, fig
