@@ -347,7 +347,12 @@ from fractions import Fraction  # noqa: E402
 
 from cuspidal import cusp_points  # noqa: E402
 from cuspidal.singular.offset_arcs import folds  # noqa: E402
-from cuspidal.workspace.offset_degeneracy import FOLD_MERGE  # noqa: E402
+from cuspidal.workspace.offset_degeneracy import (  # noqa: E402
+    CUSPS_MERGE,
+    FOLD_MERGE,
+    NODE_ON_AXIS,
+    NODES_MERGE,
+)
 
 from ._brute import mp_count_ik, offset_cusp_reversals  # noqa: E402
 
@@ -451,7 +456,8 @@ def _check_answer(c, sides=None) -> str | None:
 
 def _check_sides(on, sides) -> str | None:
     """The sides of a degenerate answer: on the two sides of the named event
-    (exact signs of ``p``, or different numbers of folds) and each checked."""
+    (exact signs of ``p``, or different numbers of folds, of cusps or of nodes) and
+    each checked."""
     def p(x):
         d3, d4, r2 = (Fraction(v) for v in (x.d3, x.d4, x.r2))
         return d4 * d4 - d3 * d3 - r2 * r2
@@ -459,7 +465,11 @@ def _check_sides(on, sides) -> str | None:
     def nf(x):
         return len(folds(Manipulator(x.d3, x.d4, x.r2, r3=x.r3)).theta3)
 
-    if not (p(sides[0]) < 0 < p(sides[1]) or (FOLD_MERGE in on and nf(sides[0]) != nf(sides[1]))):
+    a, b = sides
+    counted = (CUSPS_MERGE in on and a.n_cusps != b.n_cusps  # each side's cusps checked below
+               or {NODE_ON_AXIS, NODES_MERGE} & set(on) and a.n_nodes != b.n_nodes)
+    folds_differ = {FOLD_MERGE, NODE_ON_AXIS} & set(on) and nf(a) != nf(b)
+    if not (p(a) < 0 < p(b) or folds_differ or counted):
         return "the sides are not certified on two sides of the event"
     for x in sides:
         if x.surfaces_on:

@@ -17,10 +17,18 @@ from cuspidal.base.tolerances import SIDE_DISTANCES, SUPPORTED_MAX, SUPPORTED_MI
 from cuspidal.classification.result import Classification, UnresolvedError
 from cuspidal.features.aspects import aspects
 from cuspidal.features.cusps import count_cusps
+from cuspidal.features.nodes import node_points
 from cuspidal.model.kinematics import Manipulator
 from cuspidal.singular.offset_arcs import folds
 from cuspidal.singular.singularities import homotopy_class, is_generic, singular_curves
-from cuspidal.workspace.offset_degeneracy import FOLD_MERGE, LINE_FAMILY, offset_events
+from cuspidal.workspace.offset_degeneracy import (
+    CUSPS_MERGE,
+    FOLD_MERGE,
+    LINE_FAMILY,
+    NODE_ON_AXIS,
+    NODES_MERGE,
+    offset_events,
+)
 from cuspidal.workspace.offset_pieces import fold_merge_normal
 from cuspidal.workspace.regions import workspace_regions
 
@@ -127,22 +135,47 @@ def _event_normals(m: Manipulator, event: str) -> list:
     exactly), so the segment crosses the fold-merge surface.  Next to the line
     family ``F`` has a near double zero (``A = D = 0`` there) without two folds
     merging: the fold count is the same on both sides of ``d4^2 = d3^2 +
-    r2^2``, and the line family's normal is tried second.  Empty for an event
-    without a known normal.
+    r2^2``, and the line family's normal is tried second.  For two cusps or two
+    nodes merging, or a node on ``z = 0``, no normal is known: the coordinate axes
+    are tried (``r3`` first), certified by different numbers of cusps or nodes
+    (for a node on ``z = 0``, the images of two folds about to merge, the
+    fold-merge normal first).  Empty for the other events.
     """
     g = np.array([-m.d3, m.d4, -m.r2, 0.0])
     line = (g / np.linalg.norm(g), lambda a, b: _line_value(a) < 0 < _line_value(b),
             "the surface d4^2 = d3^2 + r2^2, p = d4^2 - d3^2 - r2^2 (sides certified by exact signs)")
     if event == LINE_FAMILY:
         return [line]
+    _, n = fold_merge_normal(m)
+    fold = [] if n is None else [
+        (n, lambda a, b: _n_folds(a) != _n_folds(b),
+         "p = F(theta3*), F the fold function at its critical point theta3* "
+         "(sides certified by their numbers of folds, isolated exactly)")]
     if event == FOLD_MERGE:
-        _, n = fold_merge_normal(m)
-        fold = [] if n is None else [
-            (n, lambda a, b: _n_folds(a) != _n_folds(b),
-             "p = F(theta3*), F the fold function at its critical point theta3* "
-             "(sides certified by their numbers of folds, isolated exactly)")]
         return fold + [line]
-    return []
+    count = _EVENT_COUNTS.get(event)
+    if count is None:
+        return []
+    # no normal known: the coordinate axes, r3 first; the count the event changes must differ
+    name, fn = count
+    axes = [(np.eye(4)[k], lambda a, b: fn(a) != fn(b),
+             f"p = the coordinate {('d3', 'd4', 'r2', 'r3')[k]} (no normal known; sides certified "
+             f"by their numbers of {name})") for k in (3, 1, 0, 2)]
+    # a node on z = 0 is also where the images of two folds about to merge meet
+    return (fold if event == NODE_ON_AXIS else []) + axes
+
+
+def _n_cusps(q) -> int:
+    return int(count_cusps(*q))
+
+
+def _n_nodes(q) -> int:
+    return len(node_points(Manipulator(*q)))
+
+
+#: The events without a known normal whose sides differ in a count: (what, count).
+_EVENT_COUNTS = {CUSPS_MERGE: ("cusps", _n_cusps), NODE_ON_AXIS: ("nodes", _n_nodes),
+                 NODES_MERGE: ("nodes", _n_nodes)}
 
 
 def _in_range(q) -> bool:
