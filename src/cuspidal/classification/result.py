@@ -22,7 +22,12 @@ class UnresolvedError(RuntimeError):
     manipulator of the seeded near-surface scans (2,040 points at distances 0
     and 1e-12 ... 1e-3 of every surface) nor of the cell sweep of ``make
     data`` raises it.  The message names the nearest separating surface; such
-    a manipulator is not put in a class.
+    a manipulator is not put in a class.  With an offset ``r3 != 0`` there is
+    no raised-precision route yet, and it is raised where the sweep in doubles
+    fails: on an event (``surfaces_on`` not empty) with the sides given where
+    they were found; off every event at ``|r3|`` or a length near ``1e5``, and
+    rarely within about ``1e-7`` of ``d4^2 = d3^2 + r2^2`` (the seeded offset
+    scan of ``tests/test_robustness.py``).
 
     Attributes
     ----------
@@ -116,7 +121,11 @@ class Classification:
         name the near-coincident events of the manipulator's own critical
         curves (:func:`cuspidal.workspace.offset_degeneracy.offset_events`: the
         separating surfaces of the four-parameter family are not known in
-        closed form); ``sides`` is then None.  ``as_dict`` (and the JSON)
+        closed form); ``sides`` are then the classifications just off the
+        event along its normal, or along a coordinate axis where no normal is
+        known, certified on its two sides by an exact sign or by a count the
+        event changes (:func:`cuspidal.classification.classify_offset.offset_sides`;
+        other events between them are not excluded).  ``as_dict`` (and the JSON)
         has the key ``r3``, after ``r2``, only when ``r3 != 0``, so the
         output of ``r3 = 0`` is unchanged.
     """
