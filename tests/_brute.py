@@ -321,6 +321,33 @@ def offset_cusp_reversals(m, n: int = 400_001, t3=None) -> int:
     c3, s3 = np.cos(t3), np.sin(t3)
     A, B = m.d3 + m.d4 * c3, m.r2 + m.d4 * s3
     D = m.d3 * s3 - m.r2 * c3
+    return _reversals_of(m, c3, s3, A, B, D)
+
+
+def offset_cusp_reversals_near_line(m, delta) -> int:
+    """:func:`offset_cusp_reversals` on the scan ``theta3 = theta3* + delta``
+    (``delta`` increasing from ``-pi`` to ``pi``: the whole circle), ``theta3*`` where ``A = D = 0`` on
+    ``d4^2 = d3^2 + r2^2`` (``cos = -d3/h``, ``sin = -r2/h``, ``h = hypot(d3, r2)``).
+
+    ``A``, ``D`` are written in ``delta`` without cancellation,
+    ``A = d3 ((h - d4)/h + 2 (d4/h) sin^2(delta/2)) + (d4 r2/h) sin delta`` and
+    ``D = -h sin delta``, so that next to A_0, where both are as small as the
+    distance to it, the image keeps its digits (the plain scan turns into
+    rounding noise there).
+    """
+    d = np.asarray(delta, dtype=float)
+    h = float(np.hypot(m.d3, m.r2))
+    sd, cd, hav = np.sin(d), np.cos(d), 2.0 * np.sin(0.5 * d) ** 2
+    c3 = (-m.d3 * cd + m.r2 * sd) / h
+    s3 = -(m.r2 * cd + m.d3 * sd) / h
+    A = m.d3 * ((h - m.d4) / h + (m.d4 / h) * hav) + (m.d4 * m.r2 / h) * sd
+    D = -h * sd
+    return _reversals_of(m, c3, s3, A, m.r2 + m.d4 * s3, D)
+
+
+def _reversals_of(m, c3, s3, A, B, D) -> int:
+    """The reversals of the upper-half critical image over a scan given by its trigonometry."""
+    n = len(c3)
     W2 = A * A + m.r3 * m.r3
     with np.errstate(divide="ignore", invalid="ignore"):
         u = -A * s3 / D  # = A c2 + r3 s2 on the singular set
@@ -334,7 +361,7 @@ def offset_cusp_reversals(m, n: int = 400_001, t3=None) -> int:
     total = 0
     idx = np.flatnonzero(ok)
     runs = np.split(idx, np.flatnonzero(np.diff(idx) > 1) + 1)
-    if len(runs) > 1 and runs[0][0] == 0 and runs[-1][-1] == n - 1:  # the run through theta3 = pi
+    if len(runs) > 1 and runs[0][0] == 0 and runs[-1][-1] == n - 1:  # the run through the ends
         runs = [np.concatenate([runs[-1], runs[0][1:]])] + runs[1:-1]
     for r in runs:
         if len(r) < 3:
