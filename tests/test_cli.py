@@ -377,3 +377,18 @@ def test_csv_help_documents_format_and_exit_codes():
     assert proc.returncode == 0
     for needle in ("--csv FILE", "a header line naming the columns", "4  --csv: some rows were bad"):
         assert needle in proc.stdout
+
+
+def test_a_closed_pipe_ends_quietly():
+    """``cuspidal classify ... | head -1``: the reader closes the pipe before the
+    output is written; the command ends with status 141 and no traceback."""
+    import os
+
+    r, w = os.pipe()
+    os.close(r)  # the reader is gone before the first byte
+    proc = subprocess.run([sys.executable, "-m", "cuspidal", "classify", "--d3", "2", "--d4", "1.5",
+                           "--r2", "1", "--json"], stdout=w, stderr=subprocess.PIPE, text=True,
+                          timeout=300)
+    os.close(w)
+    assert "Traceback" not in proc.stderr, proc.stderr
+    assert proc.returncode == 141

@@ -291,7 +291,22 @@ def _classify_file(args: argparse.Namespace) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Entry point of the ``cuspidal`` console script (returns the exit status)."""
+    """Entry point of the ``cuspidal`` console script (returns the exit status).
+
+    A reader that closes the pipe early (``cuspidal classify ... | head``) ends
+    the run quietly with the status 141 of a broken pipe, not with a traceback.
+    """
+    try:
+        return _main(argv)
+    except BrokenPipeError:
+        # stdout is gone: point it at /dev/null so that the interpreter's own
+        # flush at exit does not raise again
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 141
+
+
+def _main(argv: list[str] | None) -> int:
     parser = build_parser()
     args = parser.parse_args(_join_negative_values(list(sys.argv[1:] if argv is None else argv)))
     if args.command == "data":
