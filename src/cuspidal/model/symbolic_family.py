@@ -304,9 +304,12 @@ def quartic():
     """
     S = SYM
     t = S.t
-    rel = ik_relation()
-    sub = rel.subs({S.c3: (1 - t**2) / (1 + t**2), S.s3: 2 * t / (1 + t**2)})
-    P = sp.Poly(sp.expand(sp.cancel(sp.together(sub * (1 + t**2) ** 2))), t)
+    rel = sp.Poly(ik_relation(), S.c3, S.s3)
+    _check(rel.total_degree() <= 2, "the IK relation must have degree <= 2 in c3, s3")
+    # term by term: c3^i s3^j (1 + t^2)^2 = (1 - t^2)^i (2 t)^j (1 + t^2)^(2 - i - j)
+    # (the same polynomial as cancelling the substituted relation, without the cancel)
+    P = sp.Poly(sp.expand(sum(c * (1 - t**2) ** i * (2 * t) ** j * (1 + t**2) ** (2 - i - j)
+                              for (i, j), c in rel.terms())), t)
     _check(P.degree() == 4, f"the IK polynomial must be a quartic in t; got degree {P.degree()}")
     coeffs = [sp.expand(P.coeff_monomial(t**k)) for k in (4, 3, 2, 1, 0)]
     return P, dict(zip("abcde", coeffs))
@@ -331,9 +334,12 @@ def cusp_sextic() -> sp.Poly:
     """
     S_ = SYM
     t, R, Z = S_.t, S_.R, S_.Z
-    P = quartic()[0].as_expr()
-    E1 = sp.expand((1 + t**2) * sp.diff(P, t) - 4 * t * P)
-    E2 = sp.expand((1 + t**2) ** 2 * sp.diff(P, t, 2) - (4 + 12 * t**2) * P)
+    # in Poly arithmetic over the coefficients (the same expanded expressions,
+    # several times faster than differentiating the expression)
+    P = quartic()[0]
+    one_t2 = sp.Poly(1 + t**2, t)
+    E1 = sp.expand((one_t2 * P.diff(t) - sp.Poly(4 * t, t) * P).as_expr())
+    E2 = sp.expand((one_t2**2 * P.diff((t, 2)) - sp.Poly(4 + 12 * t**2, t) * P).as_expr())
     _check(not E1.has(Z) and not E2.has(Z), "E1 and E2 must be free of Z")
     _check(sp.degree(E1, R) == 1 and sp.degree(E2, R) == 1, "E1 and E2 must be linear in R")
     res = sp.resultant(E1, E2, R)
@@ -373,7 +379,10 @@ def critical_curve_R_Z() -> dict:
         if f.has(S.c2)
     ]
     _check(len(f2) == 1, f"expected one factor of det J depending on c2; got {len(f2)}")
-    c2 = sp.solve(f2[0], S.c2)[0].subs({S.c3: c3, S.s3: s3})
+    lin = sp.Poly(f2[0], S.c2)
+    _check(lin.degree() == 1, f"the factor must be linear in c2; got degree {lin.degree()}")
+    a, b = lin.all_coeffs()  # a c2 + b = 0
+    c2 = (-b / a).subs({S.c3: c3, S.s3: s3})
     A = _d3 + _d4 * c3
     B = _r2 + _d4 * s3
     R = 1 + 2 * A * c2 + A**2 + B**2
