@@ -4,9 +4,10 @@
   manipulator (``--r3``: the offset of the paper's future work, default 0);
 * ``cuspidal classify --csv FILE [--out FILE] [--quiet]``: classify a CSV file
   of designs, one output row per good input row (:mod:`cuspidal.cli.csv_classify`);
-* ``cuspidal data {cells,table4,sweep,atlas,split,offset,boxes,sample,all} [--workers N]``: recompute
+* ``cuspidal data {cells,table4,sweep,atlas,split,offset,boxes,sample,homotopy,all} [--workers N]``: recompute
   the files of ``data/`` (``make data`` runs ``cuspidal data all``; ``sample`` is
-  ``data/classify_sample.csv``, the reference of :func:`cuspidal.classify_many`).
+  ``data/classify_sample.csv``, the reference of :func:`cuspidal.classify_many`;
+  ``homotopy`` is ``data/offset_homotopy.csv``, read by chapter 10).
 
 Every failure is one line on stderr, never a traceback: exit status 2 for bad
 arguments (with ``--csv``: also a missing, unreadable or empty file, or a bad
@@ -37,6 +38,7 @@ from cuspidal.studies import (
     comparison,
     examples,
     offset_atlas,
+    offset_homotopy,
 )
 
 __all__ = ["DATA_TARGETS", "CELLS_COLUMNS", "JSON_SCHEMA", "EXIT_USAGE", "EXIT_COMPUTE", "EXIT_ROWS",
@@ -100,6 +102,7 @@ DATA_TARGETS = {
     "offset": lambda workers, progress: [offset_atlas.write_types(workers=workers)],
     "boxes": lambda workers, progress: [examples.write_rounding_boxes()],
     "sample": lambda workers, progress: [classify_sample.write_classify_sample(workers=workers)],
+    "homotopy": lambda workers, progress: [offset_homotopy.write_offset_homotopy(workers=workers)],
 }
 
 
