@@ -4,10 +4,11 @@
   manipulator (``--r3``: the offset of the paper's future work, default 0);
 * ``cuspidal classify --csv FILE [--out FILE] [--quiet]``: classify a CSV file
   of designs, one output row per good input row (:mod:`cuspidal.cli.csv_classify`);
-* ``cuspidal data {cells,table4,sweep,atlas,split,offset,boxes,sample,homotopy,all} [--workers N]``: recompute
+* ``cuspidal data {cells,table4,sweep,atlas,split,offset,boxes,sample,homotopy,column,all} [--workers N]``: recompute
   the files of ``data/`` (``make data`` runs ``cuspidal data all``; ``sample`` is
   ``data/classify_sample.csv``, the reference of :func:`cuspidal.classify_many`;
-  ``homotopy`` is ``data/offset_homotopy.csv``, read by chapter 10).
+  ``homotopy`` is ``data/offset_homotopy.csv``, read by chapter 10; ``column`` is
+  ``data/sweep_column.csv``, the explorer's d4 sweep, read by chapter 7).
 
 Every failure is one line on stderr, never a traceback: exit status 2 for bad
 arguments (with ``--csv``: also a missing, unreadable or empty file, or a bad
@@ -30,6 +31,7 @@ from cuspidal.base.tolerances import SUPPORTED_MAX, SUPPORTED_MIN
 from cuspidal.classification.classify import classify
 from cuspidal.cli import csv_classify
 from cuspidal.cli.csv_classify import NUMBER, parse_length, parse_offset
+from cuspidal.explorer import sweep
 from cuspidal.model.kinematics import Manipulator
 from cuspidal.studies import (
     atlas,
@@ -103,6 +105,7 @@ DATA_TARGETS = {
     "boxes": lambda workers, progress: [examples.write_rounding_boxes()],
     "sample": lambda workers, progress: [classify_sample.write_classify_sample(workers=workers)],
     "homotopy": lambda workers, progress: [offset_homotopy.write_offset_homotopy(workers=workers)],
+    "column": lambda workers, progress: [sweep.write_column()],
 }
 
 

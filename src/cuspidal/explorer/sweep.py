@@ -1,21 +1,35 @@
-"""The d4 sweep through the stack of seven cells of zone 4: its values, states and events."""
+"""The d4 sweep through the stack of seven cells of zone 4: its values, states and events.
+
+Its states with the cells holding them (:func:`column_rows`) are also in
+``data/sweep_column.csv`` (``cuspidal data column``, part of ``make data``),
+which the chapter on the parameter atlas reads (:func:`read_column`).
+"""
 from __future__ import annotations
 
 import json
 
 import numpy as np
 
-from cuspidal.base import paths
+from cuspidal.base import paths, tables
 from cuspidal.base.tolerances import IMAG_TOL, SWEEP_GAP
+from cuspidal.cad.locate import locate_cell
 from cuspidal.classification.classify import classify
 from cuspidal.model.kinematics import Manipulator
 
 from .slices import D4_MAX
 
-__all__ = ["SWEEP_D3", "SWEEP_R2", "named_roots", "sweep_values", "sweep_state", "sweep_events"]
+__all__ = ["SWEEP_D3", "SWEEP_R2", "COLUMN_FILE", "COLUMN_COLUMNS", "named_roots", "sweep_values",
+           "sweep_state", "sweep_events", "column_rows", "write_column", "read_column"]
 
 #: The column of the sweep: zone 4, over the point of Table 4 (d).
 SWEEP_D3, SWEEP_R2 = 1.36, 0.35
+#: The file of ``data/`` with the states of the sweep and their cells.
+COLUMN_FILE = "sweep_column.csv"
+#: Its columns: ``d4`` (a value of :func:`sweep_values`), the cell ``(i, j, k)`` of the CAD
+#: holding it (:func:`cuspidal.cad.locate_cell`), the fields of :func:`sweep_state`
+#: (empty when ``error``, the name of the exception, is not).
+_STATE_FIELDS = ("n_cusps", "n_nodes", "n_ik_max", "n_regions", "generic", "n_aspects")
+COLUMN_COLUMNS = ("d4", "i", "j", "k", *_STATE_FIELDS, "error")
 
 
 def named_roots(d3: float, r2: float, other: bool = False) -> list[tuple[float, str]]:
@@ -89,3 +103,34 @@ def sweep_events(states: list[dict], roots: list) -> list[dict]:
         events.append({"d4_before": a["d4"], "d4_after": b["d4"], "changes": changed,
                        "surfaces": [{"d4": round(r, 6), "name": n} for r, n in between]})
     return events
+
+
+def column_rows() -> list[dict]:
+    """Each value of :func:`sweep_values` with its :func:`sweep_state` and its cell (exact)."""
+    rows = []
+    for v in sweep_values()[0].tolist():
+        state = sweep_state(v)
+        i, j, k = locate_cell(d3=SWEEP_D3, d4=v, r2=SWEEP_R2)
+        rows.append({"d4": v, "i": i, "j": j, "k": k, **{f: state.get(f) for f in _STATE_FIELDS},
+                     "error": state.get("error", "")})
+    return rows
+
+
+def write_column() -> str:
+    """Write ``data/sweep_column.csv`` (:func:`column_rows`); returns its path."""
+    return tables.write_csv(paths.data_file(COLUMN_FILE), column_rows(), COLUMN_COLUMNS)
+
+
+def read_column() -> list[dict]:
+    """``data/sweep_column.csv``: one dict per value, ``{"d4", "cell", "state"}``, the state as
+    :func:`sweep_state` returns it (``{"d4", "error"}`` for a failed one)."""
+    out = []
+    for r in tables.read_csv(paths.data_file(COLUMN_FILE)):
+        d4 = float(r["d4"])
+        if r["error"]:
+            state = {"d4": d4, "error": r["error"]}
+        else:
+            state = {"d4": d4, **{f: r[f] == tables.FULL.true if f == "generic" else int(r[f])
+                                  for f in _STATE_FIELDS}}
+        out.append({"d4": d4, "cell": (int(r["i"]), int(r["j"]), int(r["k"])), "state": state})
+    return out
