@@ -5,7 +5,7 @@ The table of chapter 10 ("Relaxing r3 = 0") that counts the homotopy classes
 :func:`sample_points` (one seed, uniform in ``[0.1, 2.5]^3`` for ``(d3, d4,
 r2)``), each at every offset of :data:`OFFSETS` (``-0.3`` for the mirror
 ``(r3, theta2) -> (-r3, -theta2)``), classified by
-:func:`~cuspidal.singular.singularities.homotopy_class` of
+:func:`~cuspidal.singular.torus_curves.homotopy_class` of
 :func:`~cuspidal.singular.singularities.singular_curves` (``n =``
 :data:`CURVE_POINTS`) and by :func:`~cuspidal.singular.singularities.is_generic`.
 ``make data`` writes the file (``cuspidal data homotopy``); the chapter reads
