@@ -586,28 +586,12 @@ def test_known_entries_name_pages_and_rules_of_the_book():
 
 
 @pytest.mark.parametrize("stem", toc_pages())
-def test_no_code_names_in_reader_text(stem):
-    _check("code-names", stem)
-
-
-@pytest.mark.parametrize("stem", toc_pages())
-def test_no_developer_words_in_reader_text(stem):
-    _check("developer-words", stem)
-
-
-@pytest.mark.parametrize("stem", toc_pages())
-def test_no_wide_visible_code_line(stem):
-    _check("wide-code", stem)
-
-
-@pytest.mark.parametrize("stem", toc_pages())
-def test_no_visible_glue_or_assert(stem):
-    _check("glue-assert", stem)
-
-
-@pytest.mark.parametrize("stem", toc_pages())
-def test_no_raw_python_values_in_outputs(stem):
-    _check("raw-output", stem)
+@pytest.mark.parametrize("rule", list(RULES))
+def test_reader_rule(rule, stem):
+    """One rule of the book's style (:data:`RULES`: no code names or developer words
+    in reader text, no wide visible code line, no visible glue or assert, no raw
+    Python values in outputs) on one page, known exceptions aside."""
+    _check(rule, stem)
 
 
 if __name__ == "__main__":  # a survey: every violation, page by page
