@@ -90,7 +90,8 @@ book: $(STAMP) $(MATHJAX)
 # TeX Live, installed with apt when missing (about 95 MB to download, 1.4 GB on
 # disk, 2-3 min). After `make book` it executes nothing (the same cache and
 # _build/.doctrees); from a fresh clone it executes the notebooks as `make book`
-# does. The PDF is also copied into the HTML (the front page links it).
+# does. The HTML is then built again: the PDF is copied into it and the front
+# page links it (only then: a plain `make book` has no PDF and no link).
 PDF := $(BUILD)/latex/cuspidal.pdf
 TEX_PACKAGES := latexmk texlive-latex-extra texlive-xetex texlive-fonts-recommended \
                 lmodern fonts-freefont-otf
@@ -113,8 +114,9 @@ pdf: $(STAMP) tex
 	mkdir -p book/_static_vendor
 	SOURCE_DATE_EPOCH=$$(date -u -d "$(RELEASE_DATE)" +%s) FORCE_SOURCE_DATE=1 \
 	    $(VENV)/bin/jupyter-book build . -W --keep-going --builder pdflatex
-	mkdir -p $(BUILD)/html
-	cp $(PDF) $(BUILD)/html/cuspidal.pdf
+	@# the HTML again (no notebook is executed): the front page gains its link
+	@# to the PDF, which the extension copies into the HTML
+	$(MAKE) book
 	@echo
 	@echo "PDF built: $(CURDIR)/$(PDF) ($$(du -k $(PDF) | cut -f1) kB)"
 

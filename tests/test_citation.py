@@ -273,3 +273,26 @@ def test_front_page_shows_the_version_and_links_the_pdf(repo_root, pyproject_ver
     page = _html(repo_root, "01_introduction")
     assert f"Version {pyproject_version}</strong>" in page
     assert 'href="../cuspidal.pdf"' in page
+
+
+def test_front_page_reads_again_when_the_pdf_appears_or_goes(tmp_path):
+    """The PDF link is written only when the PDF exists: its appearance (after
+    ``make pdf``) or its removal makes the HTML build read the front page again."""
+    from types import SimpleNamespace
+
+    app = SimpleNamespace(outdir=str(tmp_path / "html"),
+                          config=SimpleNamespace(root_doc="book/01_introduction"))
+    env = SimpleNamespace()
+    assert cuspidal_cite.on_env_get_outdated(app, env, set(), set(), set()) == []
+    env.cuspidal_pdf = cuspidal_cite._pdf_built(app)
+    assert env.cuspidal_pdf is False
+    assert cuspidal_cite.on_env_get_outdated(app, env, set(), set(), set()) == []
+    (tmp_path / "latex").mkdir()
+    (tmp_path / "latex" / cuspidal_cite.PDF_NAME).write_bytes(b"%PDF-1.5")
+    assert cuspidal_cite.on_env_get_outdated(app, env, set(), set(), set()) == [
+        "book/01_introduction"]
+    env.cuspidal_pdf = True
+    assert cuspidal_cite.on_env_get_outdated(app, env, set(), set(), set()) == []
+    (tmp_path / "latex" / cuspidal_cite.PDF_NAME).unlink()
+    assert cuspidal_cite.on_env_get_outdated(app, env, set(), set(), set()) == [
+        "book/01_introduction"]

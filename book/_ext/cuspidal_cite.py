@@ -5,7 +5,8 @@
   ``CITATION.cff``) become Sphinx's ``version``/``release``/``today`` (the PDF's
   title page), the MyST substitutions ``{{ version }}`` and
   ``{{ release_date }}``, and a line under the title of the front page (with,
-  in HTML, the link to the PDF edition ``cuspidal.pdf``).
+  in HTML, the link to the PDF edition ``cuspidal.pdf`` when it has been built:
+  the HTML build after the PDF's reads the front page again to add it).
 * Every figure whose label starts with ``fig-`` and every table of the paper
   reproduced by the book (labels ``tbl-``) gets, under its caption, a folded
   "Cite this" block (HTML ``<details>``; nothing in LaTeX) with a BibTeX entry
@@ -333,14 +334,32 @@ def _front_line(app: Sphinx, docname: str) -> nodes.Node:
                                  refexplicit=True, refwarn=True)
     para += xref
     para += nodes.Text(".")
+    # the link to the PDF edition only when the PDF exists (it is built by the
+    # PDF target, not by the HTML one): no broken link on the front page
+    app.env.cuspidal_pdf = _pdf_built(app)
+    if not app.env.cuspidal_pdf:
+        return [para]
     html = addnodes.only(expr="html")
     hpara = nodes.paragraph(classes=["cuspidal-pdf"])
     uri = "../" * docname.count("/") + PDF_NAME
-    hpara += nodes.Text("The whole book as one PDF: ")
-    hpara += nodes.reference("", PDF_NAME, refuri=uri, classes=["download"])
-    hpara += nodes.Text(" (make pdf).")
+    hpara += nodes.Text("The whole book is also a ")
+    hpara += nodes.reference("", "PDF edition", refuri=uri, classes=["download"])
+    hpara += nodes.Text(".")
     html += hpara
     return [para, html]
+
+
+def _pdf_built(app: Sphinx) -> bool:
+    """Whether the PDF edition has been built beside this build (``_build/latex``)."""
+    return (Path(app.outdir).parent / "latex" / PDF_NAME).is_file()
+
+
+def on_env_get_outdated(app: Sphinx, env, added, changed, removed) -> list[str]:
+    """Read the front page again when the PDF edition appeared or went (its link)."""
+    if getattr(env, "cuspidal_pdf", None) is not None \
+            and env.cuspidal_pdf != _pdf_built(app):
+        return [app.config.root_doc]
+    return []
 
 
 def find_anchor(doctree, name: str):
@@ -493,9 +512,10 @@ def setup(app: Sphinx):
     app.connect("config-inited", on_config_inited, priority=400)
     app.connect("doctree-read", on_doctree_read)
     app.connect("env-purge-doc", on_purge)
+    app.connect("env-get-outdated", on_env_get_outdated)
     app.connect("env-merge-info", on_merge)
     app.connect("doctree-resolved", on_doctree_resolved)
     app.connect("build-finished", on_build_finished)
     app.add_css_file("cuspidal_cite.css")
     return {"version": "1", "parallel_read_safe": True, "parallel_write_safe": True,
-            "env_version": 2}
+            "env_version": 3}
