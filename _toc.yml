@@ -5,6 +5,9 @@
 # chapter yet the `chapters:` key must be absent: JB rejects an empty list.
 format: jb-book
 root: book/01_introduction
+# chapters numbered as in the PDF edition (figures "Book fig. 4.3" in both)
+options:
+  numbered: true
 chapters:
   - file: book/02_preliminaries
   - file: book/03_problem_formulation

@@ -152,3 +152,30 @@ def test_pdf_dates_are_the_release_date(repo_root, reader):
     cff = yaml.safe_load((repo_root / "CITATION.cff").read_text())
     created = reader.metadata.creation_date
     assert created is not None and created.date().isoformat() == str(cff["date-released"])
+
+
+def _html_captions(repo_root):
+    """(number, leading words of the caption) of every numbered figure and table of the HTML."""
+    import html as html_lib
+
+    out = []
+    for page in sorted((repo_root / "_build" / "html" / "book").glob("*.html")):
+        src = page.read_text()
+        for num, cap in re.findall(r'<span class="caption-number">([^<]*)</span>'
+                                   r'<span class="caption-text">(.*?)</span>', src, re.S):
+            cap = html_lib.unescape(re.sub(r"<[^>]+>", "", cap))
+            # the leading words, before any mathematics (MathJax source in HTML)
+            words = _norm(re.split(r"[\\$]|\\\(", cap, maxsplit=1)[0]).split()[:8]
+            if len(words) >= 3:
+                out.append((page.stem, num.strip(), " ".join(words).rstrip(",;:(")))
+    return out
+
+
+def test_figure_and_table_numbers_are_the_same_in_html_and_pdf(repo_root, text):
+    """'Book fig. 4.3' names the same figure in both editions: each HTML caption's
+    number is, in the PDF, followed by the same caption."""
+    caps = _html_captions(repo_root)
+    assert len(caps) >= 30, "the HTML's numbered captions went missing: run `make book`"
+    wrong = [(stem, num, words) for stem, num, words in caps
+             if _squash(f"{num}:{words}") not in text]
+    assert not wrong, f"{len(wrong)} of {len(caps)} captions numbered otherwise in the PDF: {wrong[:5]}"

@@ -428,10 +428,19 @@ def on_doctree_read(app: Sphinx, doctree) -> None:
             # LaTeX drops the root page's title (it is the document's): give
             # the PDF an unnumbered chapter of that name
             name = section[0].astext()
+            # its figures are numbered 1, 2, ... as in the HTML, where the root
+            # page is outside the numbered chapters (not 0.1, 0.2, ...); the
+            # chapters' numbering is restored at the end of the page
             raw = nodes.raw("", "\\chapter*{%s}\\addcontentsline{toc}{chapter}{%s}\n"
+                            "\\let\\cuspidalthefigure\\thefigure"
+                            "\\renewcommand{\\thefigure}{\\arabic{figure}}\n"
                             % (name, name), format="latex")
             for i, n in enumerate([raw, *_front_line(app, docname)]):
                 section.insert(1 + i, n)
+            # (at the end of the page's last section, which has no subsection)
+            last = list(doctree.findall(nodes.section))[-1]
+            last += nodes.raw("", "\\let\\thefigure\\cuspidalthefigure\n",
+                              format="latex")
 
 
 def on_purge(app, env, docname):
