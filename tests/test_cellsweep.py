@@ -74,7 +74,7 @@ def test_representatives_are_good(cells):
     for r in stored:
         d3, r2, d4 = (float(r[c]) for c in NUMERIC)
         assert cad.locate_cell(d3=d3, r2=r2, d4=d4) == (int(r["i"]), int(r["j"]), int(r["k"]))
-        dist = cellsweep.surface_distances(d3, d4, r2)
+        dist = cellsweep.property_surface_distances(d3, d4, r2)
         assert min(dist.values()) > tolerances.REPRESENTATIVE_TOL, (r, min(dist.items(), key=lambda x: x[1]))
         assert r["degenerate"] == ""
     moved = [r for r in stored if r["note"]]
@@ -146,7 +146,7 @@ positive = st.floats(min_value=0.02, max_value=2.5, allow_nan=False, allow_infin
 def test_crossing_count_closed_form(d3, r2, d4):
     """The closed-form crossing conditions agree with the library's crossing
     points, away from the surfaces where the count changes."""
-    dist = cellsweep.surface_distances(d3, d4, r2)
+    dist = cellsweep.property_surface_distances(d3, d4, r2)
     tangency = ("G0: d4 = d3", "CAD cusp_on_z0_minus", "CAD cusp_on_z0_plus")
     assume(min(dist[k] for k in tangency) >= 1e-6)
     m = Manipulator(d3, d4, r2)

@@ -168,7 +168,7 @@ def test_classify_views_read_the_catalogue():
     assert classify_mod.DEGENERACY_TOL == 1e-9
     x = (0.7, 1.1, 0.4)
     assert classify_mod._disc_s(*x) == surface("disc_S").value(*x)
-    assert classify_mod.surface_distances(*x) == {s.label: s.distance(*x) for s in CATALOGUE
+    assert classify_mod.degeneracy_distances(*x) == {s.label: s.distance(*x) for s in CATALOGUE
                                                   if s.role in surfaces.DEGENERACY_ROLES}
     # the views also take sympy symbols (the polynomials themselves)
     f = classify_mod.SURFACES["A_zero: d3^2 - d4^2 + r2^2 = 0 (a cusp meets a singular line's image)"]

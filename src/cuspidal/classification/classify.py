@@ -22,8 +22,9 @@ from cuspidal.classification.degeneracy import (
     _BY_LABEL,
     _DEGENERACY,
     DEGENERACY_TOL,
+    classify_sides,
+    degeneracy_distances,
     side_points,
-    surface_distances,
     surfaces_on,
 )
 from cuspidal.classification.degeneracy import _disc_s as _disc_s  # test_surfaces calls classify._disc_s
@@ -42,7 +43,7 @@ __all__ = ["classify"]
 
 def _unresolved(m: Manipulator, problem: str):
     """Raise :class:`UnresolvedError` for ``m``, naming the nearest surface."""
-    dist = surface_distances(m.d3, m.d4, m.r2)
+    dist = degeneracy_distances(m.d3, m.d4, m.r2)
     name = min(dist, key=dist.get)
     raise UnresolvedError(
         f"the workspace of {m} could not be resolved ({problem}); it lies "
@@ -157,13 +158,8 @@ def _sides(m: Manipulator, on: tuple[str, ...]):
         if any(s.exact_sign(*pts[0]) != s.exact_sign(*pts[1]) for s in others):
             tried.append(f"{delta:.0e}: crosses another surface")
             continue
-        try:
-            out = tuple(_classify_point(Manipulator(*q)) for q in pts)
-        except UnresolvedError:
-            tried.append(f"{delta:.0e}: unresolved")
-            continue
-        if any(c.surfaces_on for c in out):
-            tried.append(f"{delta:.0e}: a side is degenerate")
+        out = classify_sides(pts, _classify_point, delta, tried)
+        if out is None:
             continue
         poly = str(_BY_LABEL[on[0]].polynomial).replace("**", "^")
         return out, (f"at distance {delta:.1e} along the normal of the surface p = 0, "

@@ -14,6 +14,7 @@ from fractions import Fraction
 import numpy as np
 
 from cuspidal.base.tolerances import SIDE_DISTANCES, SUPPORTED_MAX, SUPPORTED_MIN
+from cuspidal.classification.degeneracy import classify_sides
 from cuspidal.classification.result import Classification, UnresolvedError
 from cuspidal.features.aspects import aspects
 from cuspidal.features.cusps import count_cusps
@@ -212,13 +213,8 @@ def offset_sides(m: Manipulator, events: tuple[str, ...]):
             if not all(_in_range(q) for q in pts) or not certified(*pts):
                 tried.append(f"{delta:.0e}: not on both sides")
                 continue
-            try:
-                out = tuple(_classify_offset_point(Manipulator(*q))[0] for q in pts)
-            except UnresolvedError:
-                tried.append(f"{delta:.0e}: unresolved")
-                continue
-            if any(c.surfaces_on for c in out):
-                tried.append(f"{delta:.0e}: a side is degenerate")
+            out = classify_sides(pts, lambda q: _classify_offset_point(q)[0], delta, tried)
+            if out is None:
                 continue
             return out, (f"{event}: at distance {delta:.1e} along the normal (in d3, d4, r2, r3) "
                          f"of p = 0, {what}; other events of the four-parameter family "

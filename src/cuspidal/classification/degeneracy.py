@@ -6,10 +6,13 @@ manipulator within :data:`DEGENERACY_TOL` of one of them is degenerate.
 """
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 
 from cuspidal.base import tolerances
 from cuspidal.base.tolerances import SUPPORTED_MAX, SUPPORTED_MIN
+from cuspidal.classification.result import Classification, UnresolvedError
 from cuspidal.model.kinematics import Manipulator
 from cuspidal.singular import surfaces
 
@@ -17,7 +20,8 @@ __all__ = [
     "degenerate_surface",
     "surfaces_on",
     "side_points",
-    "surface_distances",
+    "classify_sides",
+    "degeneracy_distances",
     "SURFACES",
     "DEGENERACY_TOL",
 ]
@@ -47,11 +51,16 @@ SURFACES = {s.label: s.value for s in _DEGENERACY}
 _BY_LABEL = {s.label: s for s in _DEGENERACY}
 
 
-def surface_distances(d3: float, d4: float, r2: float) -> dict[str, float]:
-    """Normalised distances ``|p| / |grad p|`` to each of :data:`SURFACES`.
+def degeneracy_distances(d3: float, d4: float, r2: float) -> dict[str, float]:
+    """Normalised distances ``|p| / |grad p|`` to each of :data:`SURFACES`, by label.
 
-    A first-order estimate of the Euclidean distance in ``(d3, d4, r2)``,
-    with the analytic gradient (:meth:`cuspidal.singular.surfaces.Surface.distance`).
+    :func:`cuspidal.singular.surfaces.surface_distances` of the roles
+    :data:`~cuspidal.singular.surfaces.DEGENERACY_ROLES`, keyed by the
+    surfaces' labels (the names :func:`surfaces_on` reports).
+
+    >>> d = degeneracy_distances(1.0, 1.0, 0.5)
+    >>> d["d3 = d4 (the F1 lines appear)"]
+    0.0
     """
     return {s.label: s.distance(d3, d4, r2) for s in _DEGENERACY}
 
@@ -66,7 +75,7 @@ def surfaces_on(d3: float, d4: float, r2: float, tol: float = DEGENERACY_TOL) ->
     >>> surfaces_on(0.21, 0.21, 0.2)
     ('d3 = d4 (the F1 lines appear)',)
     """
-    return tuple(name for name, d in surface_distances(d3, d4, r2).items() if d < tol)
+    return tuple(name for name, d in degeneracy_distances(d3, d4, r2).items() if d < tol)
 
 
 def degenerate_surface(d3: float, d4: float, r2: float, tol: float = DEGENERACY_TOL):
@@ -85,7 +94,7 @@ def degenerate_surface(d3: float, d4: float, r2: float, tol: float = DEGENERACY_
     >>> degenerate_surface(0.21, 0.21, 0.2)
     'd3 = d4 (the F1 lines appear)'
     """
-    dist = surface_distances(d3, d4, r2)
+    dist = degeneracy_distances(d3, d4, r2)
     return next((name for name, d in dist.items() if d < tol), None)
 
 
@@ -113,3 +122,31 @@ def side_points(m: Manipulator, label: str, delta: float):
     if sa * sb >= 0:
         return None
     return (a, b) if sa < 0 else (b, a)
+
+
+def classify_sides(points, classify_point: Callable[[Manipulator], Classification],
+                   delta: float, tried: list[str]) -> tuple[Classification, Classification] | None:
+    """The classifications of two side points, or None when a side does not serve.
+
+    The side search of both models (``classify`` at ``r3 = 0``,
+    ``classify_offset`` with ``r3``): each point of ``points`` is classified
+    by ``classify_point``; a pair is refused, with its reason appended to
+    ``tried``, when a side raises :class:`UnresolvedError` or is itself
+    degenerate.
+
+    >>> from cuspidal.classification.result import Classification
+    >>> tried = []
+    >>> def fails(m):
+    ...     raise UnresolvedError("no sweep")
+    >>> classify_sides([(1.0, 2.0, 0.5)], fails, 1e-3, tried), tried
+    (None, ['1e-03: unresolved'])
+    """
+    try:
+        out = tuple(classify_point(Manipulator(*q)) for q in points)
+    except UnresolvedError:
+        tried.append(f"{delta:.0e}: unresolved")
+        return None
+    if any(c.surfaces_on for c in out):
+        tried.append(f"{delta:.0e}: a side is degenerate")
+        return None
+    return out

@@ -6,7 +6,7 @@ cells, homogeneity (paper, Section 4: "one test point in each cell").
    point unless it is within :data:`~cuspidal.base.tolerances.REPRESENTATIVE_TOL`
    of a surface where a property changes (:func:`representative_issues`),
    including ``G0: d4 = d3``, where the ``F1`` lines appear, which is not in
-   the CAD (:func:`surface_distances`; the tangency of the ``F1`` lines to
+   the CAD (:func:`property_surface_distances`; the tangency of the ``F1`` lines to
    ``F2``, where the crossing points change, is the CAD's ``cusp_on_z0_minus``
    and ``cusp_on_z0_plus``);
 2. :func:`sweep` draws seeded points inside every cell, membership checked
@@ -51,7 +51,7 @@ __all__ = [
     "UNRESOLVED",
     "class_label",
     "classification_row",
-    "surface_distances",
+    "property_surface_distances",
     "representative_issues",
     "cad_cells",
     "read_cells",
@@ -119,7 +119,7 @@ def classification_row(c: Classification) -> dict[str, object]:
 
 # --- surfaces where a property changes ------------------------------------
 
-def surface_distances(d3: float, d4: float, r2: float) -> dict[str, float]:
+def property_surface_distances(d3: float, d4: float, r2: float) -> dict[str, float]:
     """Normalised distances ``|p| / |grad p|`` from the point to the surfaces
     where a property of the classification changes: ``G0: d4 = d3`` (the
     ``F1`` lines appear; not in the CAD) and every polynomial of the CAD
@@ -138,11 +138,11 @@ def representative_issues(d3: float, d4: float, r2: float, tol: float = REPRESEN
     """Why the point would be a bad representative of its cell.
 
     Empty when it is farther than ``tol`` from every surface of
-    :func:`surface_distances` and :func:`cuspidal.classify` reports it as
+    :func:`property_surface_distances` and :func:`cuspidal.classify` reports it as
     not degenerate.
     """
     issues = [f"within {tol:g} of {name} (distance {v:.3g})"
-              for name, v in surface_distances(d3, d4, r2).items() if v < tol]
+              for name, v in property_surface_distances(d3, d4, r2).items() if v < tol]
     c = classification if classification is not None else classify((d3, d4, r2))
     if c.degenerate:
         issues.append(f"classify: degenerate ({c.degenerate})")
