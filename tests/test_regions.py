@@ -82,7 +82,8 @@ def test_regions_validate_and_report():
 
 # --- the offset r3 != 0 -------------------------------------------------------------
 from cuspidal.workspace.float_pieces import monotone_pieces  # noqa: E402
-from cuspidal.workspace.offset_pieces import piece_crossings, section_point  # noqa: E402
+from cuspidal.workspace.offset_crossings import piece_crossings  # noqa: E402
+from cuspidal.workspace.offset_pieces import section_point  # noqa: E402
 
 from ._brute import torus_image  # noqa: E402
 

@@ -83,8 +83,9 @@ CUSP_REAL_ROOT_TOL = 1e-7
 #: The sextic's leading coefficient is zero (``d3 = d4 (1 + r2^2)``, a root
 #: ``t = inf``) when below this times its largest coefficient.
 CUSP_LEAD_ZERO_TOL = 1e-13
-#: Newton iterations polishing a root of the cusp sextic.
-SEXTIC_POLISH_ITERATIONS = 4
+#: Newton steps polishing a simple root found in doubles (of the cusp sextic,
+#: of the offset's trigonometric polynomials): from about 1e-13 to the spacing of doubles.
+POLISH_ITERATIONS = 4
 #: A Sturm chain is well conditioned when the normalised leading coefficient
 #: of every member exceeds this (else the degree might not drop by one and
 #: the count falls back on eigenvalues).
@@ -148,8 +149,6 @@ CROSS_BISECTIONS = 54
 #: pair off it by the square root of its separation; an extra zero is
 #: harmless (one more curve piece, or a fold whose sign test drops it).
 OFFSET_UNIT_CIRCLE_TOL = 1e-4
-#: Newton steps polishing those zeros (from about 1e-13 to the spacing of doubles).
-OFFSET_POLISH_ITERATIONS = 4
 #: Interior points of each offset curve piece at which the monotonicity of
 #: ``|z|`` is checked (a missed turning point raises instead of ordering wrongly).
 OFFSET_MONOTONE_CHECKS = 16
@@ -157,7 +156,7 @@ OFFSET_MONOTONE_CHECKS = 16
 #: flat in that check: rounding of ``sqrt(F) / |D|`` near a turning point.
 OFFSET_FOLD_VALUE_TOL = 1e-12
 #: Levels of the grid on which the crossings of the offset curve pieces are
-#: looked for (:func:`cuspidal.workspace.offset_pieces.crossing_levels`): two crossings
+#: looked for (:func:`cuspidal.workspace.offset_crossings.crossing_levels`): two crossings
 #: of one pair closer than 1/200 of the section's height (a near-tangency of
 #: two critical curves) are not separated there.
 OFFSET_CROSSING_GRID = 201
@@ -208,9 +207,6 @@ SOLUTION_MATCH_TOL = 1e-6
 #: A section point farther than this times ``1 + rho`` from a cusp is another
 #: point (not the cusp itself).
 SAME_POINT_TOL = 1e-9
-#: Smallest positive distance used as a divisor (avoids 0/0 when the nearest
-#: IK solution is exactly the current configuration).
-TINY_DISTANCE = 1e-300
 
 # figures
 #: Two inset positions whose costs differ by less than this are equal; the
@@ -352,8 +348,9 @@ FIBRE_ROOT_IMAG_TOL = 1e-9
 #: outside (membership is then checked exactly).
 SAMPLE_MARGIN = 1e-6
 
-#: Floor of a gradient norm or of an interval length before dividing by it (a
-#: guard against division by zero, far below any length of the problem).
+#: Floor of a gradient norm, an interval length or a distance between IK
+#: solutions before dividing by it (a guard against 0/0, far below any length
+#: of the problem).
 TINY = 1e-300
 
 #: An atlas grid point closer than this to a root of the CAD's polynomials

@@ -16,7 +16,7 @@ from cuspidal.base.numerics import batch_roots, polish_root
 from cuspidal.base.tolerances import (
     CUSP_LEAD_ZERO_TOL,
     CUSP_REAL_ROOT_TOL,
-    SEXTIC_POLISH_ITERATIONS,
+    POLISH_ITERATIONS,
 )
 from cuspidal.model.kinematics import Manipulator
 
@@ -134,5 +134,5 @@ def _section(points3: np.ndarray) -> np.ndarray:
 def _polish_sextic(m: Manipulator, t: float) -> float:
     if not np.isfinite(t):  # the root t = inf (theta3 = pi) on lead_S
         return float(t)
-    t = polish_root(cusp_sextic(m.d3, m.d4, m.r2), t, SEXTIC_POLISH_ITERATIONS)
+    t = polish_root(cusp_sextic(m.d3, m.d4, m.r2), t, POLISH_ITERATIONS)
     return float(t)

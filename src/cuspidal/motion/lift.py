@@ -15,7 +15,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from cuspidal.base.numerics import wrap
-from cuspidal.base.tolerances import PATH_START_TOL, TINY_DISTANCE
+from cuspidal.base.tolerances import PATH_START_TOL, TINY
 from cuspidal.base.validation import real_array
 from cuspidal.model.ik import section_ik
 from cuspidal.model.kinematics import Manipulator, check_manipulator, fk
@@ -158,7 +158,7 @@ class _Tracker:
         o = np.argsort(d)
         if d[o[0]] > self.max_step:
             return None
-        ratio = d[o[1]] / max(d[o[0]], TINY_DISTANCE) if len(o) > 1 else np.inf
+        ratio = d[o[1]] / max(d[o[0]], TINY) if len(o) > 1 else np.inf
         if ratio < self.min_ratio:
             return None
         nxt = cur + wrap(cand[o[0]] - cur)

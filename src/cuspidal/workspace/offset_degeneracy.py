@@ -44,12 +44,8 @@ from cuspidal.base.tolerances import (
 from cuspidal.features.cusps import cusp_points
 from cuspidal.model.kinematics import Manipulator
 from cuspidal.workspace.float_pieces import level_crossings, monotone_pieces
-from cuspidal.workspace.offset_pieces import (
-    arcs,
-    fold_gap,
-    piece_crossings,
-    section_point,
-)
+from cuspidal.workspace.offset_crossings import piece_crossings
+from cuspidal.workspace.offset_pieces import arcs, fold_gap, section_point
 
 __all__ = ["offset_events", "LINE_FAMILY", "FOLD_MERGE", "NODE_ON_AXIS", "NODES_MERGE",
            "CUSPS_MERGE", "CUSP_ON_CURVE"]

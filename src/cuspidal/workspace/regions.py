@@ -39,7 +39,7 @@ from cuspidal.workspace.float_pieces import (
     monotone_pieces,
     swap_levels,
 )
-from cuspidal.workspace.offset_pieces import crossing_levels
+from cuspidal.workspace.offset_crossings import crossing_levels
 from cuspidal.workspace.precise_sweep import PreciseKernel
 from cuspidal.workspace.region_sweep import Region, _sweep_regions
 
@@ -150,7 +150,7 @@ def workspace_regions(m: Manipulator) -> Regions:
     :mod:`cuspidal.workspace.offset_pieces` (the critical curves over ``theta3``,
     between the folds on ``z = 0``; the section keeps its symmetry
     ``z -> -z``), with the crossings of the pieces found directly
-    (:func:`cuspidal.workspace.offset_pieces.crossing_levels`) added to the node levels.
+    (:func:`cuspidal.workspace.offset_crossings.crossing_levels`) added to the node levels.
 
     Parameters
     ----------
@@ -245,7 +245,7 @@ def _no_levels(m: Manipulator) -> list[float]:
 
 
 #: The sweep's part of each model of the library.  With an offset the pieces'
-#: crossings are found directly (:func:`cuspidal.workspace.offset_pieces.crossing_levels`);
+#: crossings are found directly (:func:`cuspidal.workspace.offset_crossings.crossing_levels`);
 #: the raised-precision route is written for ``r3 = 0`` only.
 MODELS: dict[Model, SweepModel] = {
     Model.FAMILY: SweepModel(_no_levels, precise=True),
