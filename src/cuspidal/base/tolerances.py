@@ -302,7 +302,6 @@ LOCATE_ERROR_INFLATION = 2.0
 #: certified and the critical value is kept as a zone boundary: safe).
 BOX_BISECTION_DEPTH = 8
 
-
 #: Distances (relative to ``min(1, |(d3, d4, r2)|)``) along the normal of a
 #: surface at which :func:`cuspidal.classify` looks for the manipulators just
 #: off it on each side, in the order tried: far enough (>= 100 times
@@ -312,8 +311,7 @@ SIDE_DISTANCES = (1e-3, 3e-4, 3e-3, 1e-4, 1e-2)
 
 # --- studies (cell sweep, atlas, comparisons, tables) -----------------------------
 #: (explorer slices) A ``d4`` sample closer than this to a float root of a CAD
-#: polynomial is dropped: float roots cannot tell its side.  (The dense atlas's
-#: labels no longer use it: they are exact, :func:`cuspidal.cad.locate_cells`.)
+#: polynomial is dropped: float roots cannot tell its side.
 LABEL_GAP = 1e-9
 
 #: (dense atlas) Relative size of the imaginary part below which a root of a CAD
