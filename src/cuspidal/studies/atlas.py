@@ -52,6 +52,7 @@ __all__ = [
     "Slice",
     "SLICES",
     "COLUMNS",
+    "column_array",
     "classify_point",
     "cell_labels",
     "compute_slice",
@@ -270,17 +271,28 @@ def read_slice(name: str) -> dict:
         raise ValueError(f"{s.file_name} has {len(rows)} rows, expected {s.n * s.n}")
     out: dict = {"slice": s, "x": s.axis("x"), "y": s.axis("y")}
     for c in COLUMNS:
-        vals = [r[c] for r in rows]
-        if c in ("d3", "r2", "d4"):
-            arr = np.array(vals, dtype=float)
-        elif c == "generic":
-            arr = np.array([v == tables.DIGITS10.true for v in vals])
-        elif c in ("homotopy", "status"):
-            arr = np.array(vals, dtype=object)
-        else:
-            arr = np.array(vals, dtype=int)
-        out[c] = arr.reshape(s.n, s.n)
+        out[c] = column_array(c, [r[c] for r in rows]).reshape(s.n, s.n)
     return out
+
+
+def column_array(name: str, values: list[str]) -> np.ndarray:
+    """The text ``values`` of the atlas column ``name`` as an array of its type.
+
+    Floats for the lengths, booleans for ``generic`` (written ``1``/``0``), text for ``homotopy``
+    and ``status``, integers for the others (counts, cell labels).
+
+    >>> column_array("generic", ["1", "0"]).tolist()
+    [True, False]
+    >>> column_array("n_cusps", ["0", "4"]).tolist()
+    [0, 4]
+    """
+    if name in ("d3", "r2", "d4"):
+        return np.array(values, dtype=float)
+    if name == "generic":
+        return np.array([v == tables.DIGITS10.true for v in values])
+    if name in ("homotopy", "status"):
+        return np.array(values, dtype=object)
+    return np.array(values, dtype=int)
 
 
 # ---------------------------------------------------------------------------

@@ -350,16 +350,7 @@ def read_types() -> dict:
             raise ValueError(f"{TYPES_FILE}: block {key} has {len(rs)} rows, not a square grid")
         d: dict = {"slice": atlas.SLICES[key[0]], "n": n}
         for c in TYPE_COLUMNS[2:]:
-            vals = [r[c] for r in rs]
-            if c in ("d3", "r2", "d4"):
-                arr = np.array(vals, dtype=float)
-            elif c == "generic":
-                arr = np.array([v == tables.DIGITS10.true for v in vals])
-            elif c in ("homotopy", "status"):
-                arr = np.array(vals, dtype=object)
-            else:  # i, j, k, n_cusps, n_ik_max
-                arr = np.array(vals, dtype=int)
-            d[c] = arr.reshape(n, n)
+            d[c] = atlas.column_array(c, [r[c] for r in rs]).reshape(n, n)
         out[key] = d
     return out
 
