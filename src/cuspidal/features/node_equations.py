@@ -15,11 +15,15 @@ the paper's quartic at ``Z0 = z^2 - r3^2``) all call them.
 from __future__ import annotations
 
 import flint
+import numpy as np
 
 from cuspidal.base.tolerances import NODE_Z_PREC_BITS
+from cuspidal.features.sextic import CuspPoints
+from cuspidal.model.ik import lift_theta2
 from cuspidal.model.kinematics import Manipulator, quartic_from_terms, quartic_terms
 
-__all__ = ["node_spheres", "node_equation", "double_root_pair", "arb_node_equation", "node_z_sign"]
+__all__ = ["node_spheres", "node_equation", "double_root_pair", "arb_node_equation", "node_z_sign",
+           "lifted_nodes", "node_set"]
 
 
 def node_spheres(d3, d4, r2, sqrt) -> tuple:
@@ -112,3 +116,35 @@ def node_z_sign(m: Manipulator, sphere: int) -> int:
         return 0 if 0 in Z else (1 if Z > 0 else -1)
     finally:
         flint.ctx.prec = old
+
+
+def lifted_nodes(m: Manipulator, tt, R: float, Z: float, rho: float) -> list[tuple]:
+    """The nodes over one pair ``tt`` of double roots (``t = tan(theta3 / 2)``),
+    with their configurations: ``[((rho, z), ((0, theta2, theta3), (0, theta2,
+    theta3))), ...]`` at ``z = +-sqrt(Z)`` (one node at ``z = 0``), ``theta2``
+    lifted on the sphere ``|p|^2 = R`` (:func:`cuspidal.model.ik.lift_theta2`).
+    The float route of both models (:func:`cuspidal.features.nodes.node_points`).
+
+    >>> from cuspidal.model.kinematics import Manipulator
+    >>> [p for p, _ in lifted_nodes(Manipulator(2, 1.5, 1), (0.5, -0.5), 5.0, 4.0, 1.0)]
+    [(1.0, 2.0), (1.0, -2.0)]
+    """
+    z = np.sqrt(Z)
+    out = []
+    for zs in ([z, -z] if z > 0 else [0.0]):
+        pair = []
+        for ti in tt:
+            th3 = 2.0 * np.arctan(ti)
+            th2, _, _ = lift_theta2(m, th3, R, zs)
+            pair.append((0.0, float(th2), th3))
+        out.append(((rho, float(zs)), tuple(pair)))
+    return out
+
+
+def node_set(nodes: list[tuple]) -> CuspPoints:
+    """The nodes of :func:`lifted_nodes` as :class:`~cuspidal.features.sextic.CuspPoints`,
+    sorted by ``z`` then ``rho``."""
+    P = np.array([p for p, _ in nodes], dtype=float).reshape(-1, 2)
+    T = np.array([c for _, c in nodes], dtype=float).reshape(-1, 2, 3)
+    order = np.lexsort((P[:, 0], P[:, 1])) if len(P) else np.empty(0, int)
+    return CuspPoints(P[order], T[order])

@@ -21,13 +21,14 @@ from cuspidal.features import offset_features
 from cuspidal.features.node_equations import (
     arb_node_equation,
     double_root_pair,
+    lifted_nodes,
     node_equation,
+    node_set,
     node_spheres,
     node_z_sign,
 )
 from cuspidal.features.sextic import CuspPoints
 from cuspidal.model.choice import Model, model_of
-from cuspidal.model.ik import lift_theta2
 from cuspidal.model.kinematics import Manipulator, check_manipulator
 
 __all__ = ["node_points"]
@@ -127,7 +128,7 @@ def node_points(m: Manipulator, tol: float = NODE_TOL) -> CuspPoints:
 def _family_node_points(m: Manipulator, tol: float = NODE_TOL) -> CuspPoints:
     """:func:`node_points` for the paper's family ``r3 = 0``."""
     tol = validate_tolerance("tol", tol)
-    pts, ths = [], []
+    nodes = []
     for sphere, R in zip((1, -1), node_spheres(m.d3, m.d4, m.r2, np.sqrt)):
         if R <= 0.0:
             continue
@@ -135,19 +136,8 @@ def _family_node_points(m: Manipulator, tol: float = NODE_TOL) -> CuspPoints:
         if found is None:
             continue
         Z, tt = found
-        z = np.sqrt(Z)
-        for zs in ([z, -z] if z > 0 else [0.0]):
-            pair = []
-            for ti in tt:
-                th3 = 2.0 * np.arctan(ti)
-                th2, _, _ = lift_theta2(m, th3, R, zs)
-                pair.append((0.0, th2, th3))
-            pts.append((np.sqrt(R - Z), zs))
-            ths.append(pair)
-    P = np.array(pts, dtype=float).reshape(-1, 2)
-    T = np.array(ths, dtype=float).reshape(-1, 2, 3)
-    order = np.lexsort((P[:, 0], P[:, 1])) if len(P) else np.empty(0, int)
-    return CuspPoints(P[order], T[order])
+        nodes += lifted_nodes(m, tt, R, Z, np.sqrt(R - Z))
+    return node_set(nodes)
 
 
 @dataclass(frozen=True)

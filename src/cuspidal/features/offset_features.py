@@ -42,13 +42,15 @@ from cuspidal.base.tolerances import NODE_EQUATION_TOL, NODE_TOL
 from cuspidal.base.validation import real_array, validate_tolerance
 from cuspidal.features.node_equations import (
     double_root_pair,
+    lifted_nodes,
     node_equation,
+    node_set,
     node_spheres,
     node_z_sign,
 )
 from cuspidal.features.sextic import CuspPoints
 from cuspidal.model import offset_chart
-from cuspidal.model.ik import lift_theta2, section_ik
+from cuspidal.model.ik import section_ik
 from cuspidal.model.kinematics import Manipulator
 from cuspidal.model.offset_chart import check_offset
 from cuspidal.singular import offset, offset_arcs
@@ -265,7 +267,7 @@ def node_points(m: Manipulator, tol: float = NODE_TOL) -> CuspPoints:
     tol = validate_tolerance("tol", tol)
     d3, d4, r2 = m.params
     r3sq = m.r3 * m.r3
-    pts, ths = [], []
+    nodes = []
     for sphere, R0 in zip((1, -1), node_spheres(d3, d4, r2, np.sqrt)):
         co0, num, den = node_equation(d3, d4, r2, R0)
         if den == 0.0:
@@ -281,16 +283,5 @@ def node_points(m: Manipulator, tol: float = NODE_TOL) -> CuspPoints:
         tt = double_root_pair(co0, Z0, tol, NODE_EQUATION_TOL, np.sqrt)
         if tt is None:
             continue
-        z = np.sqrt(Z)
-        for zs in ([z, -z] if z > 0 else [0.0]):
-            pair = []
-            for ti in tt:
-                th3 = 2.0 * np.arctan(ti)
-                th2, _, _ = lift_theta2(m, th3, R, zs)
-                pair.append((0.0, float(th2), th3))
-            pts.append((np.sqrt(R0 - Z0), zs))
-            ths.append(pair)
-    P = np.array(pts, dtype=float).reshape(-1, 2)
-    T = np.array(ths, dtype=float).reshape(-1, 2, 3)
-    order = np.lexsort((P[:, 0], P[:, 1])) if len(P) else np.empty(0, int)
-    return CuspPoints(P[order], T[order])
+        nodes += lifted_nodes(m, tt, R, Z, np.sqrt(R0 - Z0))
+    return node_set(nodes)
