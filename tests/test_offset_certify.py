@@ -11,11 +11,6 @@ from cuspidal.motion.certify import (
     det_lipschitz_bound,
     segments_zero_free,
 )
-from cuspidal.motion.offset_certify import (
-    offset_det_gradient,
-    offset_hessian_bound,
-    offset_lipschitz_bound,
-)
 
 
 def _manipulators(seed=3, n=8):
@@ -50,15 +45,25 @@ def test_bounds_hold_on_a_dense_grid():
 
 
 def test_at_r3_zero_the_bounds_are_the_papers():
-    """The offset formulas at r3 = 0 equal certify's own (which r3 = 0 keeps)."""
+    """At r3 = 0 the bounds and the gradient (the offset's formulas, used for both
+    models) equal those derived from the factored det J = d4 F1 F2 of the paper's
+    family (F1 = d3 + d4 c3, F2 = s3 + c2 (d3 s3 - r2 c3)), written out here."""
     rng = np.random.default_rng(1)
     for p in rng.uniform(0.05, 2.5, (6, 3)):
         m0 = Manipulator(*p)
-        # offset_* do not require r3 != 0: evaluate them at r3 = 0 as formulas
-        assert_allclose(offset_lipschitz_bound(m0), det_lipschitz_bound(m0), rtol=1e-14)
-        assert_allclose(offset_hessian_bound(m0), det_hessian_bound(m0), rtol=1e-14)
+        d3, d4, r2 = p
+        q = np.hypot(d3, r2)
+        L = np.hypot(d4 * (d3 + d4) * q, d4 * (2 * d4 + d3) * (1 + q))
+        f22, f23 = d4 * (d3 + d4) * q, d4 * (d4 * q + (d3 + d4) * q)
+        f33 = d4 * (3 * d4 * (1 + q) + (d3 + d4) * (1 + q))
+        assert_allclose(det_lipschitz_bound(m0), L, rtol=1e-14)
+        assert_allclose(det_hessian_bound(m0), np.sqrt(f22**2 + 2 * f23**2 + f33**2), rtol=1e-14)
         t2, t3 = rng.uniform(-np.pi, np.pi, (2, 20))
-        assert_allclose(offset_det_gradient(m0, t2, t3), det_jacobian_gradient(m0, t2, t3), atol=1e-13)
+        c2, s2, c3, s3 = np.cos(t2), np.sin(t2), np.cos(t3), np.sin(t3)
+        F1, F2 = d3 + d4 * c3, s3 + c2 * (d3 * s3 - r2 * c3)
+        g2 = -d4 * F1 * s2 * (d3 * s3 - r2 * c3)
+        g3 = d4 * (-d4 * s3 * F2 + F1 * (c3 + c2 * (d3 * c3 + r2 * s3)))
+        assert_allclose(det_jacobian_gradient(m0, t2, t3), np.stack([g2, g3], -1), atol=1e-13)
 
 
 def test_certify_a_nonsingular_path_and_refuse_a_crossing():

@@ -9,8 +9,8 @@ With ``A = d3 + d4 c3``, ``D = d3 s3 - r2 c3``, ``U = A c2 + r3 s2`` and
 
 With ``|D|, |D'| <= q = sqrt(d3^2 + r2^2)`` the bounds of
 :mod:`cuspidal.motion.certify` become those below; at ``r3 = 0`` (``W_max = d3 +
-d4``) they are the same expressions (:mod:`cuspidal.motion.certify` keeps its own
-for ``r3 = 0``).
+d4``) they are the family's bounds, and :mod:`cuspidal.motion.certify` uses them
+for both models.
 """
 from __future__ import annotations
 
