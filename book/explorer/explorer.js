@@ -15,19 +15,24 @@
   var here = (document.currentScript && document.currentScript.src) || "";
   var BASE = here.slice(0, here.lastIndexOf("/") + 1);
 
-  var FAMILY_COLORS = {
-    "0 cusps, binary, generic": "#9ecae1",
-    "0 cusps, quaternary, generic": "#3182bd",
-    "2 cusps, quaternary, non-generic": "#fdae6b",
-    "4 cusps, quaternary, generic": "#31a354",
-    "4 cusps, quaternary, non-generic": "#a1d99b",
-    unresolved: "#636363"
-  };
-  var BRANCH = ["#1f77b4", "#d62728", "#555555"];
-  var CURVE = {
-    A_zero: "#9467bd", cusp_on_z0_minus: "#d62728", cusp_on_z0_plus: "#ff7f0e",
-    disc_S: "#2ca02c", lead_S: "#8c564b", "level 2": "#7f7f7f"
-  };
+  // The book's names and colours (key.js, written by `python -m cuspidal.explorer` from the
+  // notation of the surfaces and the colour key of the book's figures): none is typed here.
+  var KEY = null;
+  function surfName(n) {
+    if (KEY.surfaces[n]) return KEY.surfaces[n].html + (KEY.surfaces[n].in_cad ? "" : "*");
+    return n === "level 2" ? KEY.level2.html : n;
+  }
+  function surfColour(n) {
+    return KEY.surfaces[n] ? KEY.surfaces[n].colour : KEY.level2.colour;
+  }
+  function familyColour(f) { return KEY.families[f] || KEY.families.unresolved; }
+  function branchColour(b) { return KEY.curves.F2[b % KEY.curves.F2.length]; }
+  // plain text (no HTML) of a surface's name, for the classification table
+  function surfText(n) {
+    var d = document.createElement("span");
+    d.innerHTML = KEY.surfaces[n] ? surfName(n) : n;
+    return d.textContent;
+  }
 
   function loadScript(file) {
     return new Promise(function (resolve, reject) {
@@ -207,24 +212,24 @@
     });
     var traces = Object.keys(groups).sort().map(function (f) {
       return { type: "scatter", mode: "markers", name: f, x: groups[f].x, y: groups[f].y,
-               text: groups[f].text, hovertemplate: "r2=%{x}, d4=%{y}<br>cell %{text}<extra>" + f + "</extra>",
-               marker: { size: 7, symbol: "square", color: FAMILY_COLORS[f] || "#000" } };
+               text: groups[f].text, hovertemplate: "r<sub>2</sub> = %{x}, d<sub>4</sub> = %{y}<br>cell %{text}<extra>" + f + "</extra>",
+               marker: { size: 7, symbol: "square", color: familyColour(f) } };
     });
     var seen = {};
     s.curves.forEach(function (c) {
-      traces.push({ type: "scatter", mode: "lines", x: c.r2, y: c.d4, name: c.name,
+      traces.push({ type: "scatter", mode: "lines", x: c.r2, y: c.d4, name: surfName(c.name),
                     legendgroup: c.name, showlegend: !seen[c.name], hoverinfo: "name",
-                    line: { width: 1.5, color: CURVE[c.name] || "#000", dash: c.name === "level 2" ? "dash" : "solid" } });
+                    line: { width: 1.5, color: surfColour(c.name), dash: c.name === "level 2" ? "dash" : "solid" } });
       seen[c.name] = true;
     });
     traces.push({ type: "scatter", mode: "markers", x: [0], y: [0], name: "selected", showlegend: false,
                   hoverinfo: "skip", marker: { size: 14, color: "rgba(0,0,0,0)", line: { width: 2.5, color: "#000" } } });
     this.mapSel = traces.length - 1;
     var layout = {
-      title: { text: "slice d3 = " + s.d3 + " (click a point)", font: { size: 13 }, x: 0.01, xanchor: "left" },
+      title: { text: "slice d<sub>3</sub> = " + s.d3 + " (click a point)", font: { size: 13 }, x: 0.01, xanchor: "left" },
       margin: { l: 50, r: 10, t: 40, b: 40 }, height: 430,
-      xaxis: { title: { text: "r2" }, range: [0, this.index.r2_max] },
-      yaxis: { title: { text: "d4" }, range: [0, this.index.d4_max] },
+      xaxis: { title: { text: "r<sub>2</sub>" }, range: [0, this.index.r2_max] },
+      yaxis: { title: { text: "d<sub>4</sub>" }, range: [0, this.index.d4_max] },
       legend: { font: { size: 9 }, orientation: "h", y: -0.24, yanchor: "top" }, hovermode: "closest"
     };
     P.react(this.mapDiv, traces, layout, CFG);
@@ -248,9 +253,10 @@
     p.joint.forEach(function (c) {
       var xy = decode(c.xy, q), key = c.f === "F1" ? "F1" : c.f + c.b;
       jt.push({ type: "scatter", mode: "lines", x: xy[0], y: xy[1], hoverinfo: "skip",
-                name: c.f === "F1" ? "F1 line" : "F2 curve " + (c.b + 1), legendgroup: key,
+                name: c.f === "F1" ? "F<sub>1</sub> = 0 (singular line)" : "F<sub>2</sub> = 0, branch " + (c.b + 1),
+                legendgroup: key,
                 showlegend: !legendDone[key],
-                line: { color: c.f === "F1" ? "#000" : BRANCH[c.b % 3], width: 2, dash: c.f === "F1" ? "dash" : "solid" } });
+                line: { color: c.f === "F1" ? KEY.curves.F1 : branchColour(c.b), width: 2, dash: c.f === "F1" ? "dash" : "solid" } });
       legendDone[key] = true;
     });
     function pts(list, name, sym, color, size, text) {
@@ -260,22 +266,22 @@
                 text: text, textfont: { size: 13, color: "#444" },
                 marker: { symbol: sym, size: size, color: color, line: { width: 1, color: "#000" } } });
     }
-    pts(p.cusp_conf, "cusp configurations", "star", "#ffd700", 13);
+    pts(p.cusp_conf, "cusp configurations", "star", KEY.curves.cusp, 13);
     pts(p.crossings, "crossings", "square", "#ffffff", 9);
     pts(p.aspects, "aspects", null, null, 0, p.aspects.map(function (_, i) { return "A" + (i + 1); }));
     P.react(this.jointDiv, jt, {
-      title: { text: "joint space (θ2, θ3)", font: { size: 13 }, x: 0.01, xanchor: "left" }, height: 430,
+      title: { text: "joint space (θ<sub>2</sub>, θ<sub>3</sub>)", font: { size: 13 }, x: 0.01, xanchor: "left" }, height: 430,
       margin: { l: 50, r: 10, t: 40, b: 40 }, showlegend: true,
       legend: { font: { size: 9 }, orientation: "h", y: -0.22, yanchor: "top" },
-      xaxis: Object.assign({ range: [-PI, PI], title: { text: "θ2" }, constrain: "domain" }, piTicks),
-      yaxis: Object.assign({ range: [-PI, PI], title: { text: "θ3" }, scaleanchor: "x", constrain: "domain" }, piTicks)
+      xaxis: Object.assign({ range: [-PI, PI], title: { text: "θ<sub>2</sub>" }, constrain: "domain" }, piTicks),
+      yaxis: Object.assign({ range: [-PI, PI], title: { text: "θ<sub>3</sub>" }, scaleanchor: "x", constrain: "domain" }, piTicks)
     }, CFG);
     // section
     var st = [];
     p.section.forEach(function (c) {
       var xy = decode(c.xy, q);
       st.push({ type: "scatter", mode: "lines", x: xy[0], y: xy[1], hoverinfo: "skip",
-                name: "critical curve " + (c.b + 1), line: { color: BRANCH[c.b % 3], width: 2 } });
+                name: "critical curve " + (c.b + 1), line: { color: branchColour(c.b), width: 2 } });
     });
     if (p.regions.length) {
       st.push({ type: "scatter", mode: "text", name: "IK solutions", showlegend: false,
@@ -289,8 +295,8 @@
                 x: list.map(function (v) { return v[0]; }), y: list.map(function (v) { return v[1]; }),
                 marker: { symbol: sym, size: 12, color: color, line: { width: 1.2, color: "#000" } } });
     }
-    spts(p.cusps, "cusps", "star", "#ffd700");
-    spts(p.nodes, "nodes", "circle-open", "#000");
+    spts(p.cusps, "cusps", "star", KEY.curves.cusp);
+    spts(p.nodes, "nodes", "circle-open", KEY.curves.node);
     P.react(this.secDiv, st, {
       title: { text: "workspace section (ρ, z)", font: { size: 13 }, x: 0.01, xanchor: "left" }, height: 430,
       margin: { l: 50, r: 10, t: 40, b: 40 },
@@ -305,20 +311,20 @@
     var c = p.c, box = this.info;
     box.innerHTML = "";
     box.appendChild(el("h4", { id: "cx-cell" },
-      "d3 = " + p.p[0] + ", r2 = " + fmt(p.p[1]) + ", d4 = " + fmt(p.p[2]) + ":  " +
+      "d\u2083 = " + p.p[0] + ", r\u2082 = " + fmt(p.p[1]) + ", d\u2084 = " + fmt(p.p[2]) + ":  " +
       (p.cell ? "cell (" + p.cell.join(",") + ")" : "on a cell boundary")));
     var sw = el("div", { "class": "cx-family" });
-    sw.appendChild(el("span", { "class": "cx-swatch", style: "background:" + (FAMILY_COLORS[p.family] || "#000") }));
+    sw.appendChild(el("span", { "class": "cx-swatch", style: "background:" + familyColour(p.family) }));
     sw.appendChild(el("span", {}, " " + p.family));
     box.appendChild(sw);
-    if (!c) { box.appendChild(el("p", {}, "classify: " + p.status)); return; }
+    if (!c) { box.appendChild(el("p", {}, "not classified: " + p.status)); return; }
     var rows = [
       ["cusp points", c.n_cusps], ["cuspidal", c.n_cusps > 0 ? "yes" : "no"],
       ["IK solutions (max)", c.n_ik_max + (c.n_ik_max === 4 ? " (quaternary)" : " (binary)")],
       ["generic", c.generic ? "yes" : "no"], ["homotopy class", c.homotopy || "—"],
       ["aspects (merged at crossings / strict)", c.n_aspects_merged + " / " + c.n_aspects],
       ["nodes", c.n_nodes], ["regions", c.n_regions + " with " + c.region_counts.join(", ") + " solutions"],
-      ["void inside the workspace", c.void ? "yes" : "no"], ["degenerate", c.degenerate || "no"]
+      ["void inside the workspace", c.void ? "yes" : "no"], ["on a separating surface", c.degenerate ? surfText(c.degenerate) : "no"]
     ];
     var t = el("table", { "class": "cx-table" });
     rows.forEach(function (r) {
@@ -332,19 +338,19 @@
   /* ---------------------------------------------------------------- 3D view */
   function draw3d(div, s) {
     var traces = [];
-    var colors = CURVE, seen = {};
+    var seen = {};
     s.surfaces.forEach(function (f) {
-      var col = colors[f.name] || "#888";
-      traces.push({ type: "surface", name: f.name, x: s.d3, y: s.r2, z: f.z, opacity: 0.55,
+      var col = surfColour(f.name);
+      traces.push({ type: "surface", name: surfName(f.name), x: s.d3, y: s.r2, z: f.z, opacity: 0.55,
                     showscale: false, colorscale: [[0, col], [1, col]], showlegend: !seen[f.name],
-                    hovertemplate: f.name + "<br>d3=%{x}, r2=%{y}, d4=%{z}<extra></extra>" });
+                    hovertemplate: surfName(f.name) + "<br>d<sub>3</sub> = %{x}, r<sub>2</sub> = %{y}, d<sub>4</sub> = %{z}<extra></extra>" });
       seen[f.name] = true;
     });
     s.zones.forEach(function (z) {  // the vertical planes d3 = const of the zone boundaries
-      traces.push({ type: "surface", name: "zone boundary " + z.name + " = 0",
+      traces.push({ type: "surface", name: "zone boundary " + KEY.zones[z.name],
                     x: [[z.d3, z.d3], [z.d3, z.d3]], y: [[0, 1.2], [0, 1.2]], z: [[0, 0], [3, 3]],
                     surfacecolor: [[0, 0], [0, 0]], opacity: 0.15, showscale: false,
-                    colorscale: [[0, "#555"], [1, "#555"]], hovertemplate: z.name + " = 0<extra></extra>" });
+                    colorscale: [[0, "#555"], [1, "#555"]], hovertemplate: KEY.zones[z.name] + "<extra></extra>" });
     });
     traces.push({ type: "scatter3d", mode: "markers", name: "105 cell samples",
                   x: s.cells.map(function (c) { return c.p[0]; }), y: s.cells.map(function (c) { return c.p[1]; }),
@@ -354,31 +360,14 @@
     traces.push({ type: "scatter3d", mode: "markers+text", name: "Table 4 examples",
                   x: s.examples.map(function (c) { return c.p[0]; }), y: s.examples.map(function (c) { return c.p[1]; }),
                   z: s.examples.map(function (c) { return c.p[2]; }), text: s.examples.map(function (c) { return "(" + c.fig + ")"; }),
-                  marker: { size: 6, color: "#e6550d", symbol: "diamond" } });
+                  marker: { size: 6, color: KEY.curves.example, symbol: "diamond" } });
     P3.newPlot(div, traces, {
       height: 620, margin: { l: 0, r: 0, t: 10, b: 0 }, legend: { font: { size: 10 } },
-      scene: { xaxis: { title: { text: "d3" }, range: [0, 2.4] }, yaxis: { title: { text: "r2" }, range: [0, 1.2] },
-               zaxis: { title: { text: "d4" }, range: [0, 3] }, aspectmode: "manual",
+      scene: { xaxis: { title: { text: "d<sub>3</sub>" }, range: [0, 2.4] },
+               yaxis: { title: { text: "r<sub>2</sub>" }, range: [0, 1.2] },
+               zaxis: { title: { text: "d<sub>4</sub>" }, range: [0, 3] }, aspectmode: "manual",
                aspectratio: { x: 1.4, y: 0.8, z: 1.2 }, camera: { eye: { x: 1.6, y: -1.6, z: 0.9 } } }
     }, Object.assign({ modeBarButtonsToRemove: ["sendDataToCloud"] }, OFFLINE));
-  }
-
-  /* ---------------------------------------------------------------- sweep table */
-  function sweepTable(div, s) {
-    var t = el("table", { "class": "cx-table" });
-    var h = el("tr");
-    ["d4 between", "surface crossed", "what changes"].forEach(function (x) { h.appendChild(el("th", {}, x)); });
-    t.appendChild(h);
-    s.events.forEach(function (e) {
-      var tr = el("tr");
-      tr.appendChild(el("td", {}, fmt(e.d4_before) + " – " + fmt(e.d4_after)));
-      tr.appendChild(el("td", {}, e.surfaces.map(function (x) { return x.name + " (d4 = " + fmt(x.d4) + ")"; }).join(", ") || "—"));
-      tr.appendChild(el("td", {}, Object.keys(e.changes).map(function (k) {
-        return k + ": " + e.changes[k][0] + " → " + e.changes[k][1]; }).join("; ")));
-      t.appendChild(tr);
-    });
-    div.innerHTML = "";
-    div.appendChild(t);
   }
 
   var ready = Promise.resolve();
@@ -388,7 +377,10 @@
   function startExplorer() {
     var root = document.getElementById("cuspidal-explorer");
     if (!root) return false;
-    ready = load("index").then(function (index) {
+    ready = load("key").then(function (key) {
+      KEY = key;
+      return load("index");
+    }).then(function (index) {
       var ex = new Explorer(root, index);
       window.cuspidalExplorer = ex;
       return ex.setSlice(3, 0.35, 0.75);
@@ -423,8 +415,6 @@
       };
       ready.then(when, when);
     }
-    var sw = document.getElementById("cuspidal-sweep-events");
-    if (sw) ready.then(function () { return load("sweep_zone4"); }).then(function (s) { sweepTable(sw, s); });
   }
 
   var started = startExplorer();

@@ -21,6 +21,8 @@ and written as small deterministic data scripts (:func:`write_data`) under
   class legend.
 * ``space3d.js``: the separating surfaces of the CAD in ``(d3, r2, d4)``,
   the 105 cell samples and the eight examples of the paper's Table 4.
+* ``key.js``: the book's names (HTML) and colours of everything the page
+  draws (:func:`page_key`), read by ``explorer.js``.
 * ``sweep_zone4.mp4`` and ``sweep_zone4.js``: the animation of one stack of
   seven cells (:func:`write_sweep`).
 
@@ -30,6 +32,7 @@ from __future__ import annotations
 
 from .command import main
 from .data import JS_GLOBAL, out_dir, read_data, write_data
+from .key import SHORT, change_words, event_table, page_key, write_key
 from .polylines import (
     QUANTUM,
     SIMPLIFY_JOINT,
@@ -42,8 +45,8 @@ from .polylines import (
 )
 from .record import point_record
 from .slices import D4_MAX, N_D4, N_R2, R2_MAX, SLICE_D3, map_curves, slice_points, write_slices
-from .sweep import SWEEP_D3, SWEEP_R2, named_roots, sweep_events, sweep_state, sweep_values
-from .sweep_video import SHORT, write_sweep
+from .sweep import SWEEP_D3, SWEEP_R2, in_cad, named_roots, sweep_events, sweep_state, sweep_values
+from .sweep_video import write_sweep
 from .view3d import space3d, write_space3d
 
 __all__ = [
@@ -79,4 +82,9 @@ __all__ = [
     "sweep_state",
     "sweep_events",
     "SHORT",
+    "in_cad",
+    "page_key",
+    "write_key",
+    "change_words",
+    "event_table",
 ]

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import argparse
 
+from .key import write_key
 from .slices import SLICE_D3, write_slices
 from .sweep_video import write_sweep
 from .view3d import write_space3d
@@ -19,7 +20,7 @@ def main(argv=None) -> int:
     ap.add_argument("--only", choices=("slices", "space3d", "sweep"), default=None)
     ap.add_argument("--d3", type=float, nargs="*", default=None, help="slices to compute (default: all five)")
     args = ap.parse_args(argv)
-    out = []
+    out = [write_key()]
     if args.only in (None, "space3d"):
         out.append(write_space3d())
     if args.only in (None, "slices"):

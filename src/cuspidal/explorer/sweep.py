@@ -6,19 +6,21 @@ which the chapter on the parameter atlas reads (:func:`read_column`).
 """
 from __future__ import annotations
 
-import json
-
 import numpy as np
+import sympy as sp
 
 from cuspidal.base import paths, tables
 from cuspidal.base.tolerances import IMAG_TOL, SWEEP_GAP
 from cuspidal.cad.locate import locate_cell
 from cuspidal.classification.classify import classify
 from cuspidal.model.kinematics import Manipulator
+from cuspidal.model.symbolic_family import SYM
+from cuspidal.singular import surfaces
 
 from .slices import D4_MAX
 
-__all__ = ["SWEEP_D3", "SWEEP_R2", "COLUMN_FILE", "COLUMN_COLUMNS", "named_roots", "sweep_values",
+__all__ = ["SWEEP_D3", "SWEEP_R2", "SWEEP_ROLES", "COLUMN_FILE", "COLUMN_COLUMNS", "in_cad", "named_roots",
+           "sweep_values",
            "sweep_state", "sweep_events", "column_rows", "write_column", "read_column"]
 
 #: The column of the sweep: zone 4, over the point of Table 4 (d).
@@ -32,27 +34,42 @@ _STATE_FIELDS = ("n_cusps", "n_nodes", "n_ik_max", "n_regions", "generic", "n_as
 COLUMN_COLUMNS = ("d4", "i", "j", "k", *_STATE_FIELDS, "error")
 
 
-def named_roots(d3: float, r2: float, other: bool = False) -> list[tuple[float, str]]:
-    """Positive roots in ``d4`` of each level-3 polynomial at ``(d3, r2)``, with names.
+#: The roles of the catalogue's surfaces that the sweep marks: the level-3 surfaces of the
+#: CAD (``"cusps"``) and the two where other properties change (``d4 = d3``, the nodes at z = 0).
+SWEEP_ROLES = ("cusps", "genericity", "nodes")
 
-    With ``other``, also those of the surfaces where other properties change
-    and which the CAD does not use (``d4_eq_d3``, ``lines_tangent``), their
-    names suffixed ``' (not in the CAD)'``.
+
+def in_cad(name: str) -> bool:
+    """Whether the catalogue's surface ``name`` is a level-3 surface of the CAD.
+
+    >>> in_cad("cusp_on_z0_minus"), in_cad("d4_eq_d3")
+    (True, False)
     """
-    import sympy as sp
+    return 3 in surfaces.surface(name).levels
 
-    raw = json.loads(paths.data_file("atlas_surfaces.json").read_text(encoding="utf-8"))
-    s3, s2, s4 = sp.symbols("d3 r2 d4")
-    groups = [("", raw["level3"])] + ([(" (not in the CAD)", raw["other"])] if other else [])
+
+def named_roots(d3: float, r2: float, other: bool = False) -> list[tuple[float, str]]:
+    """Positive roots in ``d4`` of each level-3 surface of the CAD at ``(d3, r2)``, with names.
+
+    The surfaces are those of the catalogue (:mod:`cuspidal.singular.surfaces`), one entry per
+    surface: an alias (such as the tangency of the lines ``F1`` with ``F2``, which is ``G-``)
+    is not a second surface.  With ``other``, also those of the surfaces where other properties
+    change and which the CAD does not use (``d4_eq_d3``, ``nodes_on_z0``: :func:`in_cad` is
+    False).  The names are the catalogue's (:func:`cuspidal.singular.surfaces.symbol` gives
+    the book's).
+
+    >>> [n for _, n in named_roots(1.36, 0.35)][-1]
+    'cusp_on_z0_minus'
+    """
+    s3, s4, s2 = SYM.d3, SYM.d4, SYM.r2
     out = []
-    for suffix, polys in groups:
-        for name, e in polys.items():
-            p = sp.Poly(sp.sympify(e, locals={"d3": s3, "r2": s2, "d4": s4}).subs({s3: d3, s2: r2}), s4)
-            if p.degree() < 1:
-                continue
-            for r in np.roots([float(c) for c in p.all_coeffs()]):
-                if abs(r.imag) <= IMAG_TOL * (1 + abs(r.real)) and r.real > 0:
-                    out.append((float(r.real), name + suffix))
+    for name in surfaces.names(SWEEP_ROLES if other else ("cusps",)):
+        p = sp.Poly(surfaces.surface(name).polynomial.subs({s3: d3, s2: r2}), s4)
+        if p.degree() < 1:
+            continue
+        for r in np.roots([float(c) for c in p.all_coeffs()]):
+            if abs(r.imag) <= IMAG_TOL * (1 + abs(r.real)) and r.real > 0:
+                out.append((float(r.real), name))
     return sorted(out)
 
 
@@ -64,7 +81,7 @@ def sweep_values(d3: float = SWEEP_D3, r2: float = SWEEP_R2, n: int = 96) -> tup
     the seven cells is seen.
     """
     roots = named_roots(d3, r2, other=True)
-    cad_roots = [r for r, n in roots if not n.endswith("(not in the CAD)")]
+    cad_roots = [r for r, n in roots if in_cad(n)]
     top = cad_roots[-1] * 1.25 if cad_roots else D4_MAX
     roots = [(r, n) for r, n in roots if r < top]
     vals = list((np.arange(n) + 0.5) * top / n)
@@ -89,18 +106,24 @@ def sweep_state(d4: float) -> dict:
         return {"d4": d4, "error": f"{type(exc).__name__}"}
 
 
-def sweep_events(states: list[dict], roots: list) -> list[dict]:
-    """Where a property changes between consecutive frames, with the surface crossed."""
+def sweep_events(states: list[dict], roots: list, cells: list | None = None) -> list[dict]:
+    """Where a property changes between consecutive frames, with the surfaces crossed.
+
+    ``roots`` are :func:`named_roots` (with ``other``): each surface of the catalogue once, so
+    that an event lists every surface crossed between its two frames once.  With ``cells``
+    (the CAD cell of each state, or None), each event also carries the cells of its frames.
+    """
     events = []
-    keys = ("n_cusps", "n_nodes", "n_ik_max", "n_regions", "generic", "n_aspects")
-    for a, b in zip(states[:-1], states[1:]):
+    cells = cells if cells is not None else [None] * len(states)
+    for (a, ca), (b, cb) in zip(zip(states[:-1], cells[:-1]), zip(states[1:], cells[1:])):
         if "error" in a or "error" in b:
             continue
-        changed = {k: [a[k], b[k]] for k in keys if a[k] != b[k]}
+        changed = {k: [a[k], b[k]] for k in _STATE_FIELDS if a[k] != b[k]}
         if not changed:
             continue
         between = [(r, n) for r, n in roots if a["d4"] < r < b["d4"]]
         events.append({"d4_before": a["d4"], "d4_after": b["d4"], "changes": changed,
+                       "cells": [ca, cb],
                        "surfaces": [{"d4": round(r, 6), "name": n} for r, n in between]})
     return events
 

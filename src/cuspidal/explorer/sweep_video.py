@@ -9,19 +9,14 @@ import numpy as np
 from cuspidal import cad
 from cuspidal.model.kinematics import Manipulator
 from cuspidal.plotting import plot_joint_space, plot_section, use_book_style
+from cuspidal.plotting.style import SURFACE_COLOURS
+from cuspidal.singular.surfaces import symbol
 
 from .data import out_dir, write_data
-from .sweep import SWEEP_D3, SWEEP_R2, sweep_events, sweep_state, sweep_values
+from .key import NEUTRAL, change_words
+from .sweep import SWEEP_D3, SWEEP_R2, in_cad, sweep_events, sweep_state, sweep_values
 
-__all__ = ["SHORT", "WIDTH", "HEIGHT", "DPI", "write_sweep"]
-
-
-SHORT = {"n_cusps": "cusps", "n_nodes": "nodes", "n_ik_max": "max IK", "n_regions": "regions",
-         "generic": "generic", "n_aspects": "aspects"}
-
-
-def _v(x):
-    return {True: "yes", False: "no"}.get(x, x) if isinstance(x, bool) else x
+__all__ = ["WIDTH", "HEIGHT", "DPI", "write_sweep"]
 
 
 #: The video's frame: pixels and dots per inch.
@@ -39,8 +34,8 @@ def write_sweep(workers: int = 2, fps: int = 8, progress: bool = True) -> list[P
     vals, roots = sweep_values()
     with ProcessPoolExecutor(max_workers=workers) as ex:
         states = list(ex.map(sweep_state, vals.tolist(), chunksize=4))
-    events = sweep_events(states, roots)
     labels = _cell_labels(vals)
+    events = sweep_events(states, roots, labels)
     use_book_style()
     plt.rcParams["svg.hashsalt"] = "cuspidal"
     target = out_dir() / "sweep_zone4.mp4"
@@ -105,30 +100,30 @@ def _frame(d4, st: dict, lab, roots: list, events: list, event_d4: list, top: fl
             f"{st['n_cusps']} cusps, {st['n_nodes']} nodes, "
             f"{'quaternary' if st['n_ik_max'] == 4 else 'binary'}, "
             f"{'generic' if st['generic'] else 'non-generic'}, {st['n_regions']} regions")
-    fig.suptitle(f"d3 = {SWEEP_D3}, r2 = {SWEEP_R2}, d4 = {d4:.4f}   {cell}:  {desc}",
+    fig.suptitle(f"$d_3$ = {SWEEP_D3}, $r_2$ = {SWEEP_R2}, $d_4$ = {d4:.4f}   {cell}:  {desc}",
                  fontsize=13)
     _progress_line(ax3, d4, roots, events, event_d4, top)
     return fig
 
 
 def _progress_line(ax3, d4, roots: list, events: list, event_d4: list, top: float) -> None:
-    """The frame's bottom axis: the surfaces of the column, the events, the present."""
+    """The frame's bottom axis: the surfaces of the column (the book's names and colours),
+    the events, the present."""
     ax3.set_xlim(0, top)
     ax3.set_ylim(0, 1)
     ax3.set_yticks([])
     ax3.axhline(0.5, color="0.6", lw=2)
     ax3.plot([0, d4], [0.5, 0.5], color="C0", lw=4)
     for q, (r, name) in enumerate(roots):
-        extra = name.endswith("(not in the CAD)")
-        ax3.axvline(r, color="C2" if extra else "0.3", lw=0.8, ls=":" if extra else "--")
-        ax3.text(r, 0.97 - 0.13 * (q % 3), name.replace(" (not in the CAD)", "*"),
-                 ha="center", va="top", fontsize=7, color="C2" if extra else "0.1",
+        extra = not in_cad(name)
+        ax3.axvline(r, color=SURFACE_COLOURS.get(name, NEUTRAL), lw=0.8, ls=":" if extra else "--")
+        ax3.text(r, 0.97 - 0.13 * (q % 3), symbol(name, "math") + ("*" if extra else ""),
+                 ha="center", va="top", fontsize=8, color="0.1",
                  bbox={"fc": "white", "ec": "none", "pad": 0.5, "alpha": 0.8})
     for q, (e, x) in enumerate(zip(events, event_d4)):
-        what = ", ".join(f"{SHORT[k]} {_v(v[0])}\u2192{_v(v[1])}" for k, v in e["changes"].items())
         ax3.plot([x], [0.5], marker="v", color="C3", ms=8)
         if x <= d4:
-            ax3.text(x, 0.33 - 0.11 * (q % 3), what, ha="center", va="top", fontsize=6.5,
-                     color="C3", bbox={"fc": "white", "ec": "none", "pad": 0.5, "alpha": 0.8})
+            ax3.text(x, 0.33 - 0.11 * (q % 3), change_words(e["changes"]), ha="center", va="top",
+                     fontsize=7, color="C3", bbox={"fc": "white", "ec": "none", "pad": 0.5, "alpha": 0.8})
     ax3.plot([d4], [0.5], marker="o", color="C0", ms=10)
-    ax3.set_xlabel("d4      (* : a surface where a property changes that the CAD does not use)")
+    ax3.set_xlabel("$d_4$      (*: a surface that is not in the CAD, where another property changes)")
