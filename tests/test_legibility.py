@@ -12,7 +12,6 @@ from __future__ import annotations
 import base64
 import io
 import json
-import re
 import struct
 from itertools import combinations
 from pathlib import Path
@@ -167,13 +166,14 @@ def test_count_cmap_paints_each_count_in_its_key_colour(key):
 
 
 def _explorer_family_colours() -> dict[str, str]:
-    js = (ROOT / "book" / "explorer" / "explorer.js").read_text(encoding="utf-8")
-    block = re.search(r"FAMILY_COLORS = \{(.*?)\};", js, re.S).group(1)
-    return dict(re.findall(r'"([^"]+)":\s*"(#[0-9a-fA-F]{6})"', block))
+    """The classes' colours of the explorer's page: its committed key.js (explorer.js types none)."""
+    from cuspidal.explorer import read_data
+
+    return read_data("key")["families"]
 
 
 def test_the_explorer_uses_the_books_class_colours():
-    """The explorer's page (committed JavaScript) paints the classes as the book does."""
+    """The explorer's page (its committed key.js) paints the classes as the book does."""
     family = _explorer_family_colours()
     kind = {2: "binary", 4: "quaternary"}
     for (n, ik, generic), colour in CLASS_COLOURS.items():
