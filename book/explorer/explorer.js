@@ -253,7 +253,7 @@
     p.joint.forEach(function (c) {
       var xy = decode(c.xy, q), key = c.f === "F1" ? "F1" : c.f + c.b;
       jt.push({ type: "scatter", mode: "lines", x: xy[0], y: xy[1], hoverinfo: "skip",
-                name: c.f === "F1" ? "F<sub>1</sub> = 0 (singular line)" : "F<sub>2</sub> = 0, branch " + (c.b + 1),
+                name: c.f === "F1" ? "F<sub>1</sub> = 0" : "F<sub>2</sub> = 0 (branch " + c.b + ")",
                 legendgroup: key,
                 showlegend: !legendDone[key],
                 line: { color: c.f === "F1" ? KEY.curves.F1 : branchColour(c.b), width: 2, dash: c.f === "F1" ? "dash" : "solid" } });
@@ -281,7 +281,7 @@
     p.section.forEach(function (c) {
       var xy = decode(c.xy, q);
       st.push({ type: "scatter", mode: "lines", x: xy[0], y: xy[1], hoverinfo: "skip",
-                name: "critical curve " + (c.b + 1), line: { color: branchColour(c.b), width: 2 } });
+                name: "image of F<sub>2</sub> branch " + c.b, line: { color: branchColour(c.b), width: 2 } });
     });
     if (p.regions.length) {
       st.push({ type: "scatter", mode: "text", name: "IK solutions", showlegend: false,
