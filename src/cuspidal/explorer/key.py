@@ -81,14 +81,14 @@ def write_key() -> Path:
 
 
 def change_words(changes: dict) -> str:
-    """What changes at an event, in words: ``cusps 0 → 4, generic yes → no``.
+    """What changes at an event, in words, in the order of :data:`SHORT`.
 
-    >>> change_words({"n_cusps": [0, 4], "generic": [True, False]})
+    >>> change_words({"generic": [True, False], "n_cusps": [0, 4]})
     'cusps 0 → 4, generic yes → no'
     """
     def v(x):
         return {True: "yes", False: "no"}[x] if isinstance(x, bool) else str(x)
-    return ", ".join(f"{SHORT[k]} {v(a)} \u2192 {v(b)}" for k, (a, b) in changes.items())
+    return ", ".join(f"{SHORT[k]} {v(changes[k][0])} \u2192 {v(changes[k][1])}" for k in SHORT if k in changes)
 
 
 def event_table(sweep: dict) -> str:
