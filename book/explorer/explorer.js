@@ -108,7 +108,7 @@
     r.innerHTML = "";
     var controls = el("div", { "class": "cx-controls" });
     var d3box = el("div", { "class": "cx-d3" });
-    d3box.appendChild(el("span", { "class": "cx-label" }, "d3 (zone): "));
+    d3box.appendChild(el("span", { "class": "cx-label" }, "d\u2083 (zone): "));
     this.index.slices.forEach(function (s, k) {
       var b = el("button", { type: "button", "data-k": String(k), id: "cx-d3-" + k },
                  s.d3 + " (" + (k + 1) + ")");
@@ -126,7 +126,7 @@
       controls.appendChild(box);
       return [inp, out];
     }
-    var a = slider("r2", "r2"), b = slider("d4", "d4");
+    var a = slider("r2", "r\u2082"), b = slider("d4", "d\u2084");
     this.r2In = a[0]; this.r2Out = a[1]; this.d4In = b[0]; this.d4Out = b[1];
     this.r2In.addEventListener("input", function () { self.setColumn(+self.r2In.value, true); });
     this.d4In.addEventListener("input", function () { self.setPoint(+self.d4In.value); });
