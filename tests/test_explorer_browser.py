@@ -221,7 +221,9 @@ def test_explorer_offline_interaction(explorer_page, repo_root):
         await page.screenshot(shots / "explorer_3_click.png")
         await page.js("document.getElementById('cuspidal-space3d') && "
                       "document.getElementById('cuspidal-space3d').scrollIntoView()")
-        await page.wait_for("(d => d.dataset.ready === '1' || d.textContent.includes('WebGL'))"
+        # ready, or one of explorer.js's failure messages (not the placeholder "Loading the 3D
+        # view (it needs WebGL)…", which would end the wait before the view is drawn)
+        await page.wait_for("(d => d.dataset.ready === '1' || /could not load|needs WebGL:/.test(d.textContent))"
                             "(document.getElementById('cuspidal-space3d'))", timeout=60)
         await asyncio.sleep(0.5)
         space3d = await page.js("document.getElementById('cuspidal-space3d').dataset.ready === '1'")
