@@ -219,6 +219,15 @@ INSET_COST_TOL = 1e-12
 #: A tick value closer to 0 than this fraction of the axis width is labelled
 #: ``0``: rounding of the tick locator, not a value (no "0.0000" or "-0.0").
 TICK_ZERO_TOL = 1e-9
+#: :func:`cuspidal.plotting.save_figure` runs a figure's layout engine again
+#: until no axes moves by more than this (pixels at the figure's 100 dpi):
+#: constrained layout converges geometrically over a few passes (a panel of
+#: fixed aspect moved 28, 5, 2.4, 1.1, 0.56, 0.31 px in the passes of Table 4
+#: (a)), and half a pixel is below what the inline image can show.
+LAYOUT_SETTLED_PX = 0.5
+#: At most this many passes of the layout engine: a layout still moving after
+#: them keeps its last pass (no figure of the book needs more than 7).
+LAYOUT_MAX_PASSES = 10
 
 
 # --- the supported range of the parameters ---------------------------------------

@@ -29,6 +29,7 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Patch
 
 from cuspidal.base import paths
+from cuspidal.base.tolerances import LAYOUT_MAX_PASSES, LAYOUT_SETTLED_PX
 from cuspidal.features.cusps import cusp_points
 from cuspidal.features.nodes import node_points
 from cuspidal.singular.singularities import critical_curves, singular_curves
@@ -50,6 +51,7 @@ __all__ = [
     "BOOK_STYLE",
     "use_book_style",
     "save_figure",
+    "fix_layout",
     "F2_COLOURS",
     "F1_COLOUR",
     "ASPECT_PALETTE",
@@ -188,6 +190,42 @@ def use_book_style() -> None:
     mpl.rcParams.update(BOOK_STYLE)
 
 
+def fix_layout(fig: Figure) -> int:
+    """Run ``fig``'s layout engine until the layout has settled, then fix it.
+
+    Constrained layout moves the panels of a figure again at every draw, by
+    less and less (a panel of fixed aspect: 28, 5, 2.4, 1.1 px, ...).  The
+    engine is run until no axes moves by more than
+    :data:`~cuspidal.base.tolerances.LAYOUT_SETTLED_PX` (at most
+    :data:`~cuspidal.base.tolerances.LAYOUT_MAX_PASSES` passes), and then
+    removed from the figure, so that every later draw (each file of
+    :func:`save_figure`, the inline image) shows that same layout, and none
+    runs the engine again.  Returns the number of passes (0 for a figure
+    without a layout engine).
+
+    >>> fig, axes, spare = panel_grid(3)
+    >>> fix_layout(fig) >= 1, fig.get_layout_engine() is None, fix_layout(fig)
+    (True, True, 0)
+    >>> plt.close(fig)
+    """
+    engine = fig.get_layout_engine()
+    if engine is None or not fig.axes:
+        return 0
+    scale = float(max(fig.get_size_inches())) * fig.dpi  # figure fraction -> pixels
+    before = np.array([ax.get_position().bounds for ax in fig.axes])
+    passes = 0
+    for passes in range(1, LAYOUT_MAX_PASSES + 1):
+        engine.execute(fig)
+        after = np.array([ax.get_position().bounds for ax in fig.axes])
+        moved = float(np.abs(after - before).max()) * scale
+        before = after
+        if moved <= LAYOUT_SETTLED_PX:
+            break
+    with mpl.rc_context({"figure.autolayout": False, "figure.constrained_layout.use": False}):
+        fig.set_layout_engine(None)  # None, not "none": no draw runs a layout pass any more
+    return passes
+
+
 def save_figure(fig: Figure, name: str, formats: Iterable[str] = paths.FIGURE_FORMATS) -> dict[str, Path]:
     """Write ``fig`` to ``book/figures/<name>.<ext>`` for each format.
 
@@ -197,6 +235,11 @@ def save_figure(fig: Figure, name: str, formats: Iterable[str] = paths.FIGURE_FO
     size and the saved width (:func:`.legibility.text_record`, text chunks
     :data:`.legibility.PNG_KEYS`).
 
+    The layout is computed once (:func:`fix_layout`) and the saved area
+    (``bbox_inches="tight"`` with ``savefig.pad_inches``) measured once: each
+    format then draws the figure once, and the files and the inline image
+    show the same layout.
+
     Parameters
     ----------
     fig : matplotlib Figure
@@ -205,17 +248,18 @@ def save_figure(fig: Figure, name: str, formats: Iterable[str] = paths.FIGURE_FO
     formats : iterable of str
         File extensions (default :data:`cuspidal.paths.FIGURE_FORMATS`).
     """
+    targets = {ext: paths.figure_file(name, ext) for ext in formats}
+    fix_layout(fig)
+    record = text_record(fig)  # one draw at the figure's dpi, the layout fixed
+    pad = float(mpl.rcParams["savefig.pad_inches"])
+    area = fig.get_tightbbox(fig.canvas.get_renderer()).padded(pad)  # inches
     written: dict[str, Path] = {}
-    # the PNG last: the record is measured after the other formats' draws, when a
-    # constrained layout has settled as it will be shown inline
-    order = sorted(formats, key=lambda ext: ext == "png")
     with mpl.rc_context({"svg.hashsalt": BOOK_STYLE["svg.hashsalt"]}):
-        for ext in order:
-            target = paths.figure_file(name, ext)
+        for ext, target in targets.items():
             meta = _METADATA.get(ext)
             if ext == "png":
-                meta = {**meta, **text_record(fig).as_png_text()}
-            fig.savefig(target, format=ext, metadata=meta)
+                meta = {**meta, **record.as_png_text()}
+            fig.savefig(target, format=ext, metadata=meta, bbox_inches=area)
             written[ext] = target
     return written
 
