@@ -226,7 +226,7 @@ TICK_ZERO_TOL = 1e-9
 #: (a)), and half a pixel is below what the inline image can show.
 LAYOUT_SETTLED_PX = 0.5
 #: At most this many passes of the layout engine: a layout still moving after
-#: them keeps its last pass (no figure of the book needs more than 7).
+#: them (an oscillating one) keeps its last pass.
 LAYOUT_MAX_PASSES = 10
 
 
