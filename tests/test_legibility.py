@@ -22,12 +22,14 @@ import matplotlib
 matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 from matplotlib.colors import to_hex  # noqa: E402
 from numpy.testing import assert_allclose  # noqa: E402
 from PIL import Image  # noqa: E402
 
 from cuspidal import Manipulator  # noqa: E402
+from cuspidal.base.tolerances import LAYOUT_MAX_PASSES, LAYOUT_SETTLED_PX  # noqa: E402
 from cuspidal.plotting import (  # noqa: E402
     CLASS_COLOURS,
     COLUMN_WIDTH,
@@ -39,6 +41,7 @@ from cuspidal.plotting import (  # noqa: E402
     count_cmap,
     count_patches,
     displayed_text_px,
+    fix_layout,
     panel_grid,
     plot_architecture,
     save_figure,
@@ -153,6 +156,60 @@ def test_save_figure_writes_the_record_into_the_png(tmp_path, monkeypatch):
     assert_allclose(rec.width_in, width_px / dpi, atol=0.02)
     with pytest.raises(ValueError, match="not written by save_figure"):
         TextRecord.from_png_text({})
+
+
+def _equal_aspect_figure():
+    """Two panels of fixed aspect under constrained layout: a layout of several passes."""
+    fig, axes = plt.subplots(1, 2, figsize=(COLUMN_WIDTH, 3.0), layout="constrained")
+    for ax in axes:
+        ax.plot([0, 1], [0, 2])
+        ax.set_aspect("equal")
+        ax.set_xlabel(r"$\theta_2$")
+        ax.set_title("a panel")
+    fig.legend(["a line"], loc="outside lower center")
+    return fig
+
+
+def _positions_px(fig):
+    return np.array([ax.get_position().bounds for ax in fig.axes]) * max(fig.get_size_inches()) * fig.dpi
+
+
+def test_fix_layout_leaves_a_layout_its_engine_no_longer_moves():
+    fig = _equal_aspect_figure()
+    engine = fig.get_layout_engine()
+    passes = fix_layout(fig)
+    assert 2 <= passes < LAYOUT_MAX_PASSES  # this layout needs more than one pass, and settles
+    assert fig.get_layout_engine() is None and fix_layout(fig) == 0
+    fixed = _positions_px(fig)
+    fig.canvas.draw()  # a draw no longer moves anything
+    assert_allclose(_positions_px(fig), fixed, atol=1e-9)
+    engine.execute(fig)  # one more pass of the engine the figure had
+    assert np.abs(_positions_px(fig) - fixed).max() <= LAYOUT_SETTLED_PX
+
+
+def _pdf_page_pt(path: Path) -> tuple[float, float]:
+    box = re.search(rb"/MediaBox \[\s*0 0 ([0-9.]+) ([0-9.]+)\s*\]", path.read_bytes())
+    return float(box.group(1)), float(box.group(2))
+
+
+def test_save_figure_files_are_the_tight_figure(tmp_path, monkeypatch):
+    """The files are the figure cut as matplotlib's own ``bbox_inches="tight"`` cuts it."""
+    monkeypatch.setenv("CUSPIDAL_ROOT", str(tmp_path))
+    (tmp_path / "pyproject.toml").write_text("")
+    (tmp_path / "data").mkdir()
+    fig = _equal_aspect_figure()
+    written = save_figure(fig, "fig-test-tight")
+    with Image.open(written["png"]) as im:
+        saved_px = im.size
+        rec = TextRecord.from_png_text(dict(im.text))
+    buf = io.BytesIO()  # matplotlib's route, on the layout save_figure fixed
+    fig.savefig(buf, format="png", dpi=200, bbox_inches="tight")
+    with Image.open(buf) as im:
+        tight_px = im.size
+    # the area is measured at the figure's 100 dpi: the text extents differ by a pixel there
+    assert_allclose(np.array(saved_px) / 200, np.array(tight_px) / 200, atol=0.02)
+    assert_allclose(_pdf_page_pt(written["pdf"]), np.array(tight_px) / 200 * 72, atol=1.0)
+    assert_allclose(rec.width_in, _png_width(fig, 100) / 100, atol=0.02)  # the inline width
 
 
 @pytest.mark.parametrize("key", [CUSP_COLOURS, IK_COLOURS])
