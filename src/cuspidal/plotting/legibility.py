@@ -105,7 +105,9 @@ def _drawn_texts():
 def text_record(fig: Figure) -> TextRecord:
     """The smallest visible text of ``fig`` and the width it is saved at.
 
-    Draws the figure; a text counts when the draw draws it (visible, non-empty,
+    Draws the figure without rendering pixels (``draw_without_rendering``: the
+    layout and every artist's draw, not the rasterisation); a text counts when
+    the draw draws it (visible, non-empty,
     its axes on) and it lies at
     least partly inside the saved area and inside its clip box (an aspect label
     outside the view is not drawn).  The width is that of
@@ -117,7 +119,7 @@ def text_record(fig: Figure) -> TextRecord:
         If the figure has no visible text (a figure with no label is not legible).
     """
     with _drawn_texts() as drawn:
-        fig.canvas.draw()
+        fig.draw_without_rendering()
     renderer = fig.canvas.get_renderer()
     tight = fig.get_tightbbox(renderer)  # inches
     pad = float(mpl.rcParams["savefig.pad_inches"])
