@@ -7,7 +7,7 @@ from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
 from cuspidal import Manipulator
-from cuspidal.model.kinematics import mdh_transform
+from cuspidal.model.dh import mdh_transform
 
 lengths = st.floats(0.05, 3.0)
 angles = st.floats(-math.pi, math.pi)

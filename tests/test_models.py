@@ -10,6 +10,8 @@ fails :func:`test_every_model_has_examples`.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 from numpy.testing import assert_allclose
@@ -19,7 +21,7 @@ from cuspidal.classification import classify as classify_mod
 from cuspidal.features import aspects as aspects_mod
 from cuspidal.features import cusps, nodes
 from cuspidal.model import ik
-from cuspidal.model.choice import Model, model_of
+from cuspidal.model.choice import Model, ModelNotAvailable, model_of
 from cuspidal.motion import certify
 from cuspidal.singular import singularities
 from cuspidal.workspace import float_pieces, regions
@@ -36,6 +38,12 @@ EXAMPLES = {
         Manipulator(0.5, 3.0, 0.3, 1.0),
         Manipulator(1.2, 0.4, 2.0, -1.0),
     ],
+    Model.GENERAL: [
+        Manipulator(2.0, 1.5, 1.0, alpha3=1.1),
+        Manipulator(0.7, 1.3, -0.4, 0.5, alpha2=1.1, alpha3=-0.6, r4=0.2),
+        Manipulator(1.0, 2.0, 0.5, alpha2=math.pi / 3, alpha3=math.pi / 2),
+        Manipulator(2.0, 1.5, 1.0, 0.1, r4=0.2),  # the paper's twists, r4 != 0
+    ],
 }
 TABLES = [
     ik.MODELS,
@@ -48,7 +56,17 @@ TABLES = [
     certify.MODELS,
     classify_mod.CLASSIFIERS,
 ]
-CASES = [pytest.param(m, id=f"{k.name}-{m!r}") for k, ms in EXAMPLES.items() for m in ms]
+#: The tables that have no entry yet for a model, listed explicitly: asked for
+#: it they raise ModelNotAvailable (checked below); every other pair is checked.
+MISSING = {
+    Model.GENERAL: [singularities.MODELS, cusps.CUSP_POINTS, nodes.MODELS, aspects_mod.MODELS,
+                    float_pieces.MODELS, regions.MODELS, certify.MODELS,
+                    classify_mod.CLASSIFIERS],
+}
+#: The models with every table: the checks below that need several tables run on them.
+COMPLETE = [k for k in Model if not MISSING.get(k)]
+CASES = [pytest.param(m, id=f"{k.name}-{m!r}") for k in COMPLETE for m in EXAMPLES[k]]
+ALL_CASES = [pytest.param(m, id=f"{k.name}-{m!r}") for k, ms in EXAMPLES.items() for m in ms]
 
 
 def _section(m: Manipulator, theta: np.ndarray) -> np.ndarray:
@@ -71,7 +89,18 @@ def test_every_model_has_examples():
 
 @pytest.mark.parametrize("table", TABLES, ids=lambda t: type(next(iter(t.values()))).__name__)
 def test_every_table_covers_every_model(table):
-    assert set(table) == set(Model)
+    missing = {k for k, tables in MISSING.items() if any(t is table for t in tables)}
+    assert set(table) == set(Model) - missing
+
+
+@pytest.mark.parametrize("model", [k for k in MISSING if MISSING[k]], ids=lambda k: k.name)
+def test_a_missing_entry_raises_model_not_available(model):
+    m = EXAMPLES[model][0]
+    for table in MISSING[model]:
+        with pytest.raises(ModelNotAvailable, match="not yet available for"):
+            table[model_of(m)]
+    with pytest.raises(ModelNotAvailable, match="classification"):
+        classify_mod.classify(m)
 
 
 @pytest.mark.parametrize("m", CASES)
@@ -149,7 +178,7 @@ def test_det_j_gradient_and_bounds_against_finite_differences(m):
     assert np.linalg.norm(hess, ord=2, axis=(1, 2)).max() <= certify.det_hessian_bound(m) * (1 + 1e-3)
 
 
-@pytest.mark.parametrize("m", CASES)
+@pytest.mark.parametrize("m", ALL_CASES)
 def test_the_lift_recovers_theta2_and_the_reach_bounds_fk(m):
     rng = np.random.default_rng(5)
     th = rng.uniform(-np.pi, np.pi, (300, 3))

@@ -10,7 +10,7 @@ from numpy.testing import assert_allclose
 
 from cuspidal.base import paths
 from cuspidal.features.sextic import cusp_sextic as cusp_sextic_numeric
-from cuspidal.model import kinematics, symbolic_family, symbolic_offset
+from cuspidal.model import dh, kinematics, symbolic_family, symbolic_offset
 from cuspidal.model.symbolic_family import SYM
 
 S = SYM
@@ -35,9 +35,9 @@ def test_fk_matches_numeric_mdh_product():
         th = rng.uniform(-np.pi, np.pi, 3)
         d3, d4, r2 = rng.uniform(0.1, 3.0, 3)
         T = (
-            kinematics.mdh_transform(0.0, 0.0, th[0], 0.0)
-            @ kinematics.mdh_transform(-np.pi / 2, 1.0, th[1], r2)
-            @ kinematics.mdh_transform(np.pi / 2, d3, th[2], 0.0)
+            dh.mdh_transform(0.0, 0.0, th[0], 0.0)
+            @ dh.mdh_transform(-np.pi / 2, 1.0, th[1], r2)
+            @ dh.mdh_transform(np.pi / 2, d3, th[2], 0.0)
         )
         p = T @ np.array([d4, 0.0, 0.0, 1.0])
         assert_allclose(f(*th, d3, d4, r2), p[:3], atol=1e-12)
@@ -178,9 +178,9 @@ def test_fk_r3_matches_numeric_mdh_product():
         d3, d4, r2 = rng.uniform(0.1, 3.0, 3)
         r3 = rng.uniform(-2.0, 2.0)
         T = (
-            kinematics.mdh_transform(0.0, 0.0, th[0], 0.0)
-            @ kinematics.mdh_transform(-np.pi / 2, 1.0, th[1], r2)
-            @ kinematics.mdh_transform(np.pi / 2, d3, th[2], r3)
+            dh.mdh_transform(0.0, 0.0, th[0], 0.0)
+            @ dh.mdh_transform(-np.pi / 2, 1.0, th[1], r2)
+            @ dh.mdh_transform(np.pi / 2, d3, th[2], r3)
         )
         p = T @ np.array([d4, 0.0, 0.0, 1.0])
         assert_allclose(f(*th, d3, d4, r2, r3), p[:3], atol=1e-12)

@@ -16,6 +16,8 @@ from cuspidal.base.tolerances import SUPPORTED_MAX, SUPPORTED_MIN
 __all__ = [
     "validate_length",
     "validate_offset",
+    "validate_signed",
+    "validate_angle",
     "check_instance",
     "real_array",
     "positive_array",
@@ -95,6 +97,49 @@ def validate_offset(name: str, value: object) -> float:
     if not math.isfinite(v):
         raise ValueError(f"{allowed}; got {v!r}")
     return v + 0.0  # -0.0 -> 0.0
+
+
+def _finite_real(allowed: str, value: object) -> float:
+    """``value`` as a float, or :class:`ValueError` with ``allowed`` in the message."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise ValueError(f"{allowed}; got {_describe(value)}")
+    v = float(value)
+    if not math.isfinite(v):
+        raise ValueError(f"{allowed}; got {v!r}")
+    return v + 0.0  # -0.0 -> 0.0
+
+
+def validate_signed(name: str, value: object, minimum: float | None = None) -> float:
+    """A length of a general 3R (over ``d2``): any finite real, or one ``>= minimum``.
+
+    Examples
+    --------
+    >>> validate_signed("r2", -0.5), validate_signed("d3", 0, minimum=0.0)
+    (-0.5, 0.0)
+    >>> validate_signed("d3", -1, minimum=0.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: d3 must be a finite real number >= 0.0 (a length of a general 3R divided by d2); got -1.0
+    """
+    bound = "" if minimum is None else f" >= {minimum!r}"
+    allowed = f"{name} must be a finite real number{bound} (a length of a general 3R divided by d2)"
+    v = _finite_real(allowed, value)
+    if minimum is not None and v < minimum:
+        raise ValueError(f"{allowed}; got {v!r}")
+    return v
+
+
+def validate_angle(name: str, value: object) -> float:
+    """A twist angle: any finite real (radians).
+
+    Examples
+    --------
+    >>> validate_angle("alpha2", float("inf"))
+    Traceback (most recent call last):
+    ...
+    ValueError: alpha2 must be a finite real number (a twist angle in radians); got inf
+    """
+    return _finite_real(f"{name} must be a finite real number (a twist angle in radians)", value)
 
 
 def check_instance(name: str, value: object, cls: type, what: str) -> None:

@@ -30,7 +30,7 @@ from cuspidal.classification.degeneracy import _disc_s as _disc_s  # test_surfac
 from cuspidal.classification.result import Classification, UnresolvedError
 from cuspidal.features.aspects import aspects
 from cuspidal.features.cusps import count_cusps
-from cuspidal.model.choice import Model, model_of
+from cuspidal.model.choice import Model, ModelTable, model_of
 from cuspidal.model.kinematics import Manipulator
 from cuspidal.singular.singularities import is_generic, singular_curves
 from cuspidal.singular.torus_curves import homotopy_class
@@ -199,7 +199,7 @@ def _classify_point(m: Manipulator) -> Classification:
 
 
 #: The classification of one manipulator for each model of the library.
-CLASSIFIERS: dict[Model, Callable[[Manipulator], Classification]] = {
+CLASSIFIERS: dict[Model, Callable[[Manipulator], Classification]] = ModelTable("the classification (classify)", {
     Model.FAMILY: _classify_family,
     Model.OFFSET: _classify_offset,
-}
+})

@@ -46,7 +46,7 @@ from cuspidal.base.numerics import TWO_PI, UnionFind, wrap
 from cuspidal.base.tolerances import CROSSING_DECIMALS, PINCH_TOL, TANGENCY_C2_TOL
 from cuspidal.base.validation import real_array
 from cuspidal.features import offset_features
-from cuspidal.model.choice import Model, model_of
+from cuspidal.model.choice import Model, ModelTable, model_of
 from cuspidal.model.ik import section_ik
 from cuspidal.model.kinematics import Manipulator, check_manipulator
 from cuspidal.singular.family import f1_theta3, f2_cos_theta2, f2_theta3
@@ -328,9 +328,9 @@ class AspectModel:
 
 
 #: The implementation of :class:`AspectModel` for each model of the library.
-MODELS: dict[Model, AspectModel] = {
+MODELS: dict[Model, AspectModel] = ModelTable("the aspects", {
     Model.FAMILY: AspectModel(_family_aspects, _family_aspect_index, _family_solutions_per_aspect),
     Model.OFFSET: AspectModel(
         _offset_aspects, offset_features.aspect_index, offset_features.solutions_per_aspect
     ),
-}
+})

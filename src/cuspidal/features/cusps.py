@@ -59,7 +59,7 @@ from cuspidal.features.sextic import (
     _sextic_roots,
     cusp_sextic,
 )
-from cuspidal.model.choice import Model, model_of
+from cuspidal.model.choice import Model, ModelTable, model_of
 from cuspidal.model.kinematics import Manipulator, check_manipulator, fk
 
 __all__ = ["count_cusps", "cusp_points"]
@@ -266,7 +266,7 @@ def _cusp_points_r0(m: Manipulator) -> CuspPoints:
 
 #: The cusp points of a manipulator, for each model of the library: the real
 #: roots of the sextic admissible in the model's chart.
-CUSP_POINTS: dict[Model, Callable[[Manipulator], CuspPoints]] = {
+CUSP_POINTS: dict[Model, Callable[[Manipulator], CuspPoints]] = ModelTable("the cusp points", {
     Model.FAMILY: _cusp_points_r0,
     Model.OFFSET: _cusp_points_r3,
-}
+})

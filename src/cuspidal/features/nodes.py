@@ -26,7 +26,7 @@ from cuspidal.features.node_equations import (
     node_z_sign,
 )
 from cuspidal.features.sextic import CuspPoints
-from cuspidal.model.choice import Model, model_of
+from cuspidal.model.choice import Model, ModelTable, model_of
 from cuspidal.model.ik import lift_theta2
 from cuspidal.model.kinematics import Manipulator, check_manipulator
 
@@ -158,7 +158,7 @@ class NodeModel:
 
 
 #: The implementation of :class:`NodeModel` for each model of the library.
-MODELS: dict[Model, NodeModel] = {
+MODELS: dict[Model, NodeModel] = ModelTable("the node points", {
     Model.FAMILY: NodeModel(_family_node_points),
     Model.OFFSET: NodeModel(offset_features.node_points),
-}
+})

@@ -32,7 +32,8 @@ from numpy.typing import ArrayLike
 from cuspidal.base.tolerances import IK_RESIDUAL_TOL, SINGULAR_LINE_TOL
 from cuspidal.base.validation import check_shape, real_array
 from cuspidal.model import offset_ik
-from cuspidal.model.choice import Model, model_of
+from cuspidal.model.choice import Model, ModelNotAvailable, ModelTable, model_of
+from cuspidal.model.dh import cos_sin, general_lift, general_reach_squared
 from cuspidal.model.kinematics import Manipulator, check_manipulator
 from cuspidal.model.quartic_roots import (
     count_section,
@@ -309,6 +310,27 @@ def section_ik(m: Manipulator, rho: ArrayLike, z: ArrayLike, tol: float = IK_RES
     return solve_section(m, rho, z, reach_squared(m), _root_lift(m), tol)
 
 
+def _check_lift(m: Manipulator) -> None:
+    """The lift of a general 3R needs ``sin alpha2 != 0``: with axes 1 and 2 parallel
+    ``|p|^2`` and ``z`` do not fix ``theta2`` and the quartic is a square."""
+    if cos_sin(m.alpha2)[1] == 0.0:
+        raise ModelNotAvailable(
+            f"the IK of a general 3R with sin(alpha2) = 0 (axes 1 and 2 parallel, alpha2 = "
+            f"{m.alpha2!r}): not yet available")
+
+
+def _general_lift_theta2(m: Manipulator, theta3: ArrayLike, R: ArrayLike, z: ArrayLike) -> tuple:
+    """:func:`lift_theta2` of a general 3R: ``(theta2, u, B)`` (:func:`cuspidal.model.dh.general_lift`)."""
+    _check_lift(m)
+    return general_lift(m, theta3, R, z)
+
+
+def _general_root_lift(m: Manipulator):
+    """:func:`_root_lift` of a general 3R."""
+    _check_lift(m)
+    return lambda th3, R, z: general_lift(m, th3, R, z)
+
+
 @dataclass(frozen=True)
 class LiftModel:
     """What a model provides to solve the IK in the section: the bound of the squared
@@ -321,7 +343,8 @@ class LiftModel:
 
 
 #: The implementation of :class:`LiftModel` for each model of the library.
-MODELS: dict[Model, LiftModel] = {
+MODELS: dict[Model, LiftModel] = ModelTable("the lift of the IK roots", {
     Model.FAMILY: LiftModel(_family_reach_squared, _family_lift_theta2, _family_root_lift),
     Model.OFFSET: LiftModel(offset_ik.reach_squared, offset_ik.lift_theta2, _offset_root_lift),
-}
+    Model.GENERAL: LiftModel(general_reach_squared, _general_lift_theta2, _general_root_lift),
+})

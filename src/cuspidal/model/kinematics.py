@@ -1,14 +1,12 @@
-"""Forward kinematics, Jacobian and the inverse-kinematics quartic.
+"""Forward kinematics, Jacobian and the inverse-kinematics quartic (any 3R: :mod:`~cuspidal.model.dh`).
 
 The family studied by Baili, Wenger and Chablat (2003) is the orthogonal 3R
 positioning manipulator written in modified Denavit--Hartenberg parameters
 (Khalil--Kleinfinger convention, ``T_i = Rx(alpha_i) Tx(d_i) Rz(theta_i)
 Tz(r_i)``) with
 
-* ``alpha1 = 0, d1 = 0, r1 = 0``,
-* ``alpha2 = -90 deg, d2 = 1, r2``,
-* ``alpha3 = +90 deg, d3, r3`` (the paper: ``r3 = 0``),
-* the end point at distance ``d4`` along ``x3``.
+``alpha1 = d1 = r1 = 0``; ``alpha2 = -90 deg, d2 = 1, r2``; ``alpha3 = +90 deg,
+d3, r3`` (the paper: ``r3 = 0``); the end point at ``d4`` along ``x3``.
 
 All lengths are divided by ``d2``, so a manipulator of the paper is the
 triple ``(d3, d4, r2)`` of positive reals; its future work, ``r3 != 0``, adds a
@@ -28,7 +26,7 @@ r2**2`` replaced by ``L + r3**2``.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -37,14 +35,21 @@ from cuspidal.base.validation import (
     check_instance,
     check_shape,
     real_array,
+    validate_angle,
     validate_length,
     validate_offset,
+    validate_signed,
+)
+from cuspidal.model.dh import (
+    general_fk,
+    general_jacobian,
+    robot_parameters,
+    standard_to_modified,
 )
 
 __all__ = [
     "Manipulator",
     "check_manipulator",
-    "mdh_transform",
     "fk",
     "jacobian",
     "det_jacobian",
@@ -54,18 +59,24 @@ __all__ = [
     "quartic_coefficients",
 ]
 
+#: The paper's twist angles (radians), the defaults of :class:`Manipulator`.
+PAPER_ALPHA2, PAPER_ALPHA3 = -math.pi / 2, math.pi / 2
+
 
 @dataclass(frozen=True)
 class Manipulator:
-    """An orthogonal 3R manipulator of the paper's family.
+    """A 3R positioning manipulator: the paper's family, its offset ``r3``, or any 3R.
 
     Parameters
     ----------
     d3, d4, r2 : float
-        Modified-DH lengths divided by ``d2`` (each a finite real > 0).
+        Modified-DH lengths over ``d2``: each > 0 at the paper's twists; for a
+        general 3R ``d3 >= 0`` and ``r2`` any real.
     r3 : float, optional
-        The offset along the third joint axis divided by ``d2``: any finite
-        real; ``0`` (the default) is the paper's family.
+        The offset along the third joint axis over ``d2`` (any finite real).
+    alpha2, alpha3, r4 : float, keyword-only
+        Twists (radians) and the end point's offset along ``z3``
+        (:mod:`cuspidal.model.dh`); the defaults ``-pi/2, pi/2, 0`` are the paper's.
 
     Examples
     --------
@@ -81,17 +92,74 @@ class Manipulator:
     d4: float
     r2: float
     r3: float = 0.0
+    alpha2: float = field(default=PAPER_ALPHA2, kw_only=True)
+    alpha3: float = field(default=PAPER_ALPHA3, kw_only=True)
+    r4: float = field(default=0.0, kw_only=True)
 
     def __post_init__(self) -> None:
+        object.__setattr__(self, "alpha2", validate_angle("alpha2", self.alpha2))
+        object.__setattr__(self, "alpha3", validate_angle("alpha3", self.alpha3))
+        object.__setattr__(self, "r4", validate_signed("r4", self.r4))
+        object.__setattr__(self, "r3", validate_offset("r3", self.r3))
+        if self.is_general:
+            # d3 = 0 (axes 2, 3 meet) is a degenerate design; d4 = 0 would not move the end
+            object.__setattr__(self, "d4", validate_length("d4", self.d4))
+            object.__setattr__(self, "d3", validate_signed("d3", self.d3, minimum=0.0))
+            object.__setattr__(self, "r2", validate_signed("r2", self.r2))
+            return
         for name in ("d3", "d4", "r2"):
             object.__setattr__(self, name, validate_length(name, getattr(self, name)))
-        object.__setattr__(self, "r3", validate_offset("r3", self.r3))
 
     def __repr__(self) -> str:
-        # r3 = 0 (the paper's family) keeps the three-parameter form used in
-        # every message and data file of the reproduction
-        tail = "" if self.r3 == 0.0 else f", r3={self.r3!r}"
+        # the paper's family keeps the three-parameter form of every message and
+        # data file; r3, the twists and r4 are shown when not the paper's
+        shown = [(k, getattr(self, k)) for k, v in (("r3", 0.0), ("alpha2", PAPER_ALPHA2),
+                                                     ("alpha3", PAPER_ALPHA3), ("r4", 0.0))
+                 if getattr(self, k) != v]
+        tail = "".join(f", {k}={v!r}" for k, v in shown)
         return f"Manipulator(d3={self.d3!r}, d4={self.d4!r}, r2={self.r2!r}{tail})"
+
+    @property
+    def is_general(self) -> bool:
+        """Whether the twists or ``r4`` differ from the paper's (a general 3R)."""
+        return self.alpha2 != PAPER_ALPHA2 or self.alpha3 != PAPER_ALPHA3 or self.r4 != 0.0
+
+    @classmethod
+    def from_dh(cls, *, alpha2: float = PAPER_ALPHA2, alpha3: float = PAPER_ALPHA3, d3: float,
+                d4: float, r2: float = 0.0, r3: float = 0.0, r4: float = 0.0,
+                d2: float = 1.0) -> Manipulator:
+        """A manipulator from its modified DH parameters (:mod:`cuspidal.model.dh`).
+
+        Lengths are divided by ``d2`` (> 0); angles in radians.
+
+        Examples
+        --------
+        >>> Manipulator.from_dh(d3=2, d4=1.5, r2=1)
+        Manipulator(d3=2.0, d4=1.5, r2=1.0)
+        >>> Manipulator.from_dh(alpha2=-math.pi / 2, alpha3=0.0, d3=4, d4=2, r2=0, d2=2)
+        Manipulator(d3=2.0, d4=1.0, r2=0.0, alpha3=0.0)
+        """
+        d2 = validate_length("d2", d2)
+        return cls(d3 / d2, d4 / d2, r2 / d2, r3 / d2, alpha2=alpha2, alpha3=alpha3,
+                   r4=r4 / d2)
+
+    @classmethod
+    def from_standard_dh(cls, *, alpha1: float, a1: float, d2: float, alpha2: float,
+                         a2: float, d3: float, a3: float) -> Manipulator:
+        """From standard (distal, Spong) DH: :func:`cuspidal.model.dh.standard_to_modified`.
+
+        Examples
+        --------
+        >>> Manipulator.from_standard_dh(alpha1=-math.pi / 2, a1=1, d2=1, alpha2=math.pi / 2,
+        ...                              a2=2, d3=0, a3=1.5)
+        Manipulator(d3=2.0, d4=1.5, r2=1.0)
+        """
+        return cls.from_dh(**standard_to_modified(alpha1, a1, d2, alpha2, a2, d3, a3))
+
+    @classmethod
+    def from_robot(cls, robot: object) -> Manipulator:
+        """From a 3-joint revolute ``DHRobot`` (:func:`cuspidal.model.dh.robot_parameters`)."""
+        return cls.from_dh(**robot_parameters(robot))
 
     # -- kinematics -------------------------------------------------------
     def fk(self, theta: ArrayLike) -> np.ndarray:
@@ -135,28 +203,6 @@ def check_manipulator(m: object, name: str = "m") -> None:
                    "d4=1.5, r2=1))")
 
 
-def mdh_transform(alpha: float, d: float, theta: float, r: float) -> np.ndarray:
-    """Modified-DH (Khalil--Kleinfinger) homogeneous transform.
-
-    ``T = Rx(alpha) Tx(d) Rz(theta) Tz(r)``.  Used to check the closed-form
-    forward kinematics against the product of the link transforms.
-
-    Parameters
-    ----------
-    alpha, d, theta, r : float
-        Twist, common-normal length, joint angle and offset of the link.
-    """
-    ca, sa, ct, st = math.cos(alpha), math.sin(alpha), math.cos(theta), math.sin(theta)
-    return np.array(
-        [
-            [ct, -st, 0.0, d],
-            [ca * st, ca * ct, -sa, -r * sa],
-            [sa * st, sa * ct, ca, r * ca],
-            [0.0, 0.0, 0.0, 1.0],
-        ]
-    )
-
-
 def _angles(theta: object) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     th = real_array("theta", theta, "finite real joint angles (radians) of shape (..., 3)")
     check_shape("theta", th, last=3, what="joint angles of shape (..., 3)")
@@ -186,6 +232,8 @@ def fk(m: Manipulator, theta: ArrayLike) -> np.ndarray:
     """
     check_manipulator(m)
     t1, t2, t3 = _angles(theta)
+    if m.is_general:  # the DH product (the orthogonal models keep their formulas)
+        return general_fk(m, t1, t2, t3)
     A = m.d3 + m.d4 * np.cos(t3)
     B = m.r2 + m.d4 * np.sin(t3)
     c1, s1 = np.cos(t1), np.sin(t1)
@@ -204,6 +252,8 @@ def jacobian(m: Manipulator, theta: ArrayLike) -> np.ndarray:
     """
     check_manipulator(m)
     t1, t2, t3 = _angles(theta)
+    if m.is_general:
+        return general_jacobian(m, t1, t2, t3)
     c1, s1 = np.cos(t1), np.sin(t1)
     c2, s2 = np.cos(t2), np.sin(t2)
     c3, s3 = np.cos(t3), np.sin(t3)
@@ -252,6 +302,8 @@ def det_jacobian(m: Manipulator, theta2: ArrayLike, theta3: ArrayLike) -> np.nda
     check_manipulator(m)
     theta2 = real_array("theta2", theta2, "finite real angles (radians)")
     theta3 = real_array("theta3", theta3, "finite real angles (radians)")
+    if m.is_general:  # det J does not depend on theta1: taken at theta1 = 0
+        return np.linalg.det(general_jacobian(m, 0.0 * theta2, theta2, theta3))
     c2 = np.cos(theta2)
     c3, s3 = np.cos(theta3), np.sin(theta3)
     if m.r3 != 0.0:
@@ -314,6 +366,10 @@ def quartic_m(m: Manipulator, R: ArrayLike, Z: ArrayLike) -> tuple:
     R, Z : array_like
         ``R = x^2 + y^2 + z^2`` and ``Z = z^2``, broadcastable.
     """
+    if m.is_general:
+        raise ValueError("quartic_m(m, R, Z) is the quartic of the paper's twist angles; the "
+                         "quartic of a general 3R depends on the sign of z: use "
+                         "section_quartic(m, R, Z, z)")
     R = np.asarray(R, dtype=float)
     Z = np.asarray(Z, dtype=float)
     d3, d4, r2 = m.d3, m.d4, m.r2
@@ -341,3 +397,4 @@ def quartic_coefficients(m: Manipulator, R: ArrayLike, Z: ArrayLike) -> np.ndarr
     [90.0, -57.0, 72.0, -21.0, 0.0]
     """
     return np.stack(quartic_from_terms(*quartic_m(m, R, Z)), axis=-1)
+

@@ -36,6 +36,7 @@ from cuspidal.base.tolerances import (
     ROOT_POLISH_ITERATIONS,
     ROOT_POLISH_MAX_STEP,
 )
+from cuspidal.model.dh import cos_sin, general_terms
 from cuspidal.model.kinematics import (
     Manipulator,
     fk,
@@ -47,7 +48,7 @@ from cuspidal.model.kinematics import (
 
 __all__ = ["count_real_roots", "root_table", "to_fmpq", "exact_quartic", "exact_count",
            "exact_real_roots", "beyond_reach", "count_section", "theta3_candidates",
-           "solve_point", "solve_section", "newton", "newton_batch"]
+           "solve_point", "solve_section", "newton", "newton_batch", "section_quartic"]
 
 #: ``lift(theta3, R, z) -> (theta2, u, B)``: the configuration of a root, ``u``
 #: and ``B`` the arm-plane coordinates of the end point (``theta1 = atan2(y, x)
@@ -127,9 +128,18 @@ def to_fmpq(v) -> flint.fmpq:
     return flint.fmpq(*float(v).as_integer_ratio())
 
 
-def exact_quartic(m: Manipulator, R: flint.fmpq, Z: flint.fmpq) -> list:
+def exact_quartic(m: Manipulator, R: flint.fmpq, Z: flint.fmpq, z: flint.fmpq | None = None) -> list:
     """The coefficients of the quartic (4) at ``R = |p|^2``, ``Z = z^2`` in rational
-    arithmetic, highest power first (``L = d3^2 + d4^2 + r2^2 + r3^2``)."""
+    arithmetic, highest power first (``L = d3^2 + d4^2 + r2^2 + r3^2``).
+
+    For a general 3R (:func:`cuspidal.model.dh.general_terms`) the signed ``z``
+    is needed; the cosines and sines of its twists are taken as the exact
+    rationals of their floats (exact at multiples of ``pi/2``).
+    """
+    if m.is_general:
+        twists = tuple(to_fmpq(v) for v in (*cos_sin(m.alpha2), *cos_sin(m.alpha3)))
+        lengths = tuple(to_fmpq(v) for v in (m.d3, m.d4, m.r2)) + (to_fmpq(m.r3) + to_fmpq(m.r4),)
+        return list(quartic_from_terms(*general_terms(m, R, z, twists, lengths)))
     d3, d4, r2, r3 = (to_fmpq(v) for v in m.params4)
     L = d3 * d3 + d4 * d4 + r2 * r2 + r3 * r3
     return list(quartic_from_terms(*quartic_terms(d3, d4, r2, L, R, Z)))
@@ -146,7 +156,7 @@ def _real_roots(co: list) -> list:
 def exact_count(m: Manipulator, rq: flint.fmpq, zq: flint.fmpq) -> int:
     """The number of distinct real roots of the quartic at the rational section
     point ``(rq, zq)``, ``t = inf`` included (a zero leading coefficient)."""
-    co = exact_quartic(m, rq * rq + zq * zq, zq * zq)
+    co = exact_quartic(m, rq * rq + zq * zq, zq * zq, zq)
     return (1 if co[0] == 0 else 0) + len(_real_roots(co))
 
 
@@ -154,7 +164,7 @@ def exact_real_roots(m: Manipulator, p: np.ndarray) -> tuple[list[float], bool]:
     """The distinct real roots ``t`` of the quartic at the point ``p = (x, y, z)``
     taken exactly, as floats (sorted), and whether ``t = inf`` is one."""
     x, y, z = (to_fmpq(v) for v in p)
-    co = exact_quartic(m, x * x + y * y + z * z, z * z)
+    co = exact_quartic(m, x * x + y * y + z * z, z * z, z)
     return sorted(float(r.mid()) for r in _real_roots(co)), co[0] == 0
 
 
@@ -174,7 +184,7 @@ def count_section(m: Manipulator, rho: np.ndarray, z: np.ndarray, reach2: float)
     inside = ~beyond_reach(R, reach2)
     out = np.zeros(rho.shape, dtype=int)
     if np.any(inside):
-        co = quartic_coefficients(m, R[inside], z[inside] ** 2).reshape(-1, 5)
+        co = section_quartic(m, R[inside], z[inside] ** 2, z[inside]).reshape(-1, 5)
         counts, _, _, ambiguous = root_table(co)
         for j in np.flatnonzero(ambiguous):  # a near double root: counted exactly
             counts[j] = exact_count(m, to_fmpq(rho[inside].ravel()[j]), to_fmpq(z[inside].ravel()[j]))
@@ -217,7 +227,7 @@ def solve_point(m: Manipulator, p: np.ndarray, reach2: float, lift: Lift) -> np.
     if beyond_reach(R, reach2):
         return np.empty((0, 3))
     sols = []
-    cands, exact = theta3_candidates(m, quartic_coefficients(m, R, Z), p)
+    cands, exact = theta3_candidates(m, section_quartic(m, R, Z, z), p)
     for th3 in cands:
         th2, u, B = lift(th3, R, z)
         th1 = np.arctan2(y, x) - np.arctan2(B, u) if (x or y) else 0.0
@@ -274,7 +284,7 @@ def solve_section(m: Manipulator, rho: np.ndarray, z: np.ndarray, reach2: float,
     if not np.any(inside):
         return out
     R, rr, zz = R[inside], rho[inside], z[inside]
-    th3, real, exact = _theta3_table(m, quartic_coefficients(m, R, zz * zz), rr, zz)
+    th3, real, exact = _theta3_table(m, section_quartic(m, R, zz * zz, zz), rr, zz)
     th2, u, B = lift(th3, R[:, None], zz[:, None])
     th = np.stack([-np.arctan2(B, u), th2, th3], axis=-1)
     p = np.broadcast_to(np.stack([rr, np.zeros_like(rr), zz], axis=-1)[:, None, :], th.shape)
@@ -328,3 +338,27 @@ def newton_batch(m: Manipulator, th: np.ndarray, p: np.ndarray, iters: int = 3) 
                         step, 0.0)
         th = th + step
     return th
+
+
+def section_quartic(m: Manipulator, R, Z, z) -> np.ndarray:
+    """Coefficients ``(a, b, c, d, e)`` of the IK quartic of any manipulator at ``(R, z)``.
+
+    For the paper's twist angles :func:`quartic_coefficients` at ``(R, Z)``
+    (``Z = z^2``, passed as the caller computed it, so the values are
+    unchanged); for a general 3R the quartic of
+    :func:`cuspidal.model.dh.general_terms` at the signed ``z``.
+
+    Examples
+    --------
+    >>> m = Manipulator(2, 1.5, 1, alpha3=1.2)
+    >>> p = m.fk([0.3, 0.4, 0.5])
+    >>> co = section_quartic(m, p @ p, p[2] ** 2, p[2])
+    >>> bool(abs(np.polyval(co, np.tan(0.25))) < 1e-12 * np.abs(co).max())
+    True
+    """
+    if not m.is_general:
+        return quartic_coefficients(m, R, Z)
+    R = np.asarray(R, dtype=float)
+    z = np.asarray(z, dtype=float)
+    terms = general_terms(m, R, z)
+    return np.stack(np.broadcast_arrays(*quartic_from_terms(*terms)), axis=-1)

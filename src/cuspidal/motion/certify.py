@@ -16,7 +16,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from cuspidal.base.validation import real_array
-from cuspidal.model.choice import Model, model_of
+from cuspidal.model.choice import Model, ModelTable, model_of
 from cuspidal.model.kinematics import Manipulator, check_manipulator, det_jacobian
 from cuspidal.motion.offset_certify import (
     offset_det_gradient,
@@ -190,11 +190,11 @@ class DetBounds:
 
 
 #: The implementation of :class:`DetBounds` for each model of the library.
-MODELS: dict[Model, DetBounds] = {
+MODELS: dict[Model, DetBounds] = ModelTable("the bounds of det J (certify)", {
     Model.FAMILY: DetBounds(
         _family_det_jacobian_gradient,
         _family_det_lipschitz_bound,
         _family_det_hessian_bound,
     ),
     Model.OFFSET: DetBounds(offset_det_gradient, offset_lipschitz_bound, offset_hessian_bound),
-}
+})

@@ -4,7 +4,7 @@ Modified Denavit--Hartenberg (Khalil--Kleinfinger) frames, as in the
 paper: ``T_i = Rx(alpha_i) Tx(d_i) Rz(theta_i) Tz(r_i)`` with
 ``alpha_1 = 0, d_1 = 0, r_1 = 0``; ``alpha_2 = -90 deg, d_2 = 1, r_2``;
 ``alpha_3 = +90 deg, d_3, r_3 = 0``; the end point at ``(d_4, 0, 0)`` in
-frame 3 (:func:`cuspidal.model.kinematics.mdh_transform`).
+frame 3 (:func:`cuspidal.model.dh.mdh_transform`).
 """
 from __future__ import annotations
 
@@ -15,7 +15,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
-from cuspidal.model.kinematics import Manipulator, check_manipulator, fk, mdh_transform
+from cuspidal.model.dh import mdh_transform
+from cuspidal.model.kinematics import Manipulator, check_manipulator, fk
 
 from .style import COLUMN_WIDTH
 

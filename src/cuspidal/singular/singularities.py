@@ -17,7 +17,7 @@ from typing import Protocol
 
 import numpy as np
 
-from cuspidal.model.choice import Model, model_of
+from cuspidal.model.choice import Model, ModelTable, model_of
 from cuspidal.model.kinematics import Manipulator, check_manipulator
 from cuspidal.singular import family, offset_set
 from cuspidal.singular.torus_curves import SingularCurve
@@ -54,7 +54,7 @@ class SingularSetModel(Protocol):
 
 
 #: The model of the singular set for each model of the library.
-MODELS: dict[Model, SingularSetModel] = {Model.FAMILY: family, Model.OFFSET: offset_set}
+MODELS: dict[Model, SingularSetModel] = ModelTable("the singular set", {Model.FAMILY: family, Model.OFFSET: offset_set})
 
 
 def singular_set(m: Manipulator) -> SingularSetModel:

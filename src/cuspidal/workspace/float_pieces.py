@@ -24,7 +24,7 @@ from cuspidal.base.tolerances import (
     SWAP_BISECTIONS,
 )
 from cuspidal.features.cusps import cusp_points
-from cuspidal.model.choice import Model, model_of
+from cuspidal.model.choice import Model, ModelTable, model_of
 from cuspidal.model.kinematics import Manipulator
 from cuspidal.singular.family import arc_point, f2_cos_theta2, f2_theta3
 from cuspidal.workspace import offset_pieces
@@ -243,11 +243,11 @@ class PieceModel:
 
 
 #: The implementation of :class:`PieceModel` for each model of the library.
-MODELS: dict[Model, PieceModel] = {
+MODELS: dict[Model, PieceModel] = ModelTable("the pieces of the critical curves", {
     Model.FAMILY: PieceModel(
         _family_abs_z, _family_breakpoints, _family_monotone_pieces, _family_height
     ),
     Model.OFFSET: PieceModel(
         offset_pieces.abs_z, offset_pieces.breakpoints, _offset_monotone_pieces, _offset_height
     ),
-}
+})

@@ -29,7 +29,7 @@ from cuspidal.base.validation import check_supported
 from cuspidal.features.cusps import cusp_points
 from cuspidal.features.nodes import node_points
 from cuspidal.features.sextic import CuspPoints
-from cuspidal.model.choice import Model, model_of
+from cuspidal.model.choice import Model, ModelTable, model_of
 from cuspidal.model.ik import exact_n_ik, n_ik
 from cuspidal.model.kinematics import Manipulator, check_manipulator
 from cuspidal.workspace.float_pieces import (
@@ -247,7 +247,7 @@ def _no_levels(m: Manipulator) -> list[float]:
 #: The sweep's part of each model of the library.  With an offset the pieces'
 #: crossings are found directly (:func:`cuspidal.workspace.offset_pieces.crossing_levels`);
 #: the raised-precision route is written for ``r3 = 0`` only.
-MODELS: dict[Model, SweepModel] = {
+MODELS: dict[Model, SweepModel] = ModelTable("the workspace regions", {
     Model.FAMILY: SweepModel(_no_levels, precise=True),
     Model.OFFSET: SweepModel(crossing_levels, precise=False),
-}
+})
