@@ -140,8 +140,8 @@ def test_section_ik_agrees_with_ik():
 
 # --- the offset r3 != 0 ------------------------------------------------------
 
-from cuspidal.model.ik import exact_n_ik  # noqa: E402
 from cuspidal.model.dh import mdh_transform  # noqa: E402
+from cuspidal.model.ik import exact_n_ik  # noqa: E402
 
 offsets = st.floats(-2.0, 2.0).filter(lambda v: abs(v) > 1e-3)
 
