@@ -443,3 +443,74 @@ def mp_count_ik(m, rho, z, dps: int = 60) -> int:
         real = sorted(mp.re(r) for r in roots if abs(mp.im(r)) <= tol * (1 + abs(r)))
         distinct = [t for i, t in enumerate(real) if i == 0 or abs(t - real[i - 1]) > tol * (1 + abs(t))]
         return len(distinct) + n_inf
+
+
+def _section_map(m, t2, t3):
+    """``g = det D(R, z)/D(theta2, theta3)`` and ``h = grad g . k``, ``k`` in the kernel
+    of ``D(R, z)`` (the image of the critical curve has a cusp where ``g = h = 0``)."""
+
+    def g_of(a, b):
+        th = np.stack([np.zeros_like(a), a, b], axis=-1)
+        p, J = m.fk(th), m.jacobian(th)
+        R2, R3 = 2 * np.sum(p * J[..., :, 1], -1), 2 * np.sum(p * J[..., :, 2], -1)
+        return R2 * J[..., 2, 2] - R3 * J[..., 2, 1], R2, R3, J[..., 2, 1], J[..., 2, 2]
+
+    e = 1e-6
+    g, R2, R3, z2, z3 = g_of(t2, t3)
+    g2 = (g_of(t2 + e, t3)[0] - g_of(t2 - e, t3)[0]) / (2 * e)
+    g3 = (g_of(t2, t3 + e)[0] - g_of(t2, t3 - e)[0]) / (2 * e)
+    # two kernel vectors of the singular 2x2 matrix; take the larger one
+    k1, k2 = np.stack([R3, -R2], -1), np.stack([z3, -z2], -1)
+    k2 = k2 * np.where(np.sum(k1 * k2, -1) < 0, -1.0, 1.0)[..., None]  # one orientation
+    k = np.where((np.linalg.norm(k1, axis=-1) >= np.linalg.norm(k2, axis=-1))[..., None], k1, k2)
+    k = k / np.linalg.norm(k, axis=-1, keepdims=True)
+    return g, g2 * k[..., 0] + g3 * k[..., 1]
+
+
+def cusps_by_tangency(m, n: int = 600) -> int:
+    """The number of :func:`tangency_points`."""
+    return len(tangency_points(m, n))
+
+
+def tangency_points(m, n: int = 600) -> list:
+    """Cusps of any 3R, numerically: singular configurations ``(theta2, theta3)`` where the
+    kernel of the section map is tangent to the singular curve (``g = h = 0`` of
+    :func:`_section_map`), found from the cells of an ``n x n`` grid where both change
+    sign, polished by Newton and merged; only those with ``rho > 0``."""
+    s = np.linspace(-np.pi, np.pi, n + 1)
+    T2, T3 = np.meshgrid(s, s, indexing="ij")
+    g, h = _section_map(m, T2, T3)
+
+    def straddles(f):
+        c = np.stack([f[:-1, :-1], f[1:, :-1], f[:-1, 1:], f[1:, 1:]])
+        return (c.min(0) <= 0) & (c.max(0) >= 0)
+
+    cells = np.argwhere(straddles(g) & straddles(h))
+    found = []
+    for i, j in cells:
+        x = np.array([(s[i] + s[i + 1]) / 2, (s[j] + s[j + 1]) / 2])
+        ok = False
+        for _ in range(30):
+            f = np.array(_section_map(m, x[0], x[1]), dtype=float)
+            e = 1e-7
+            Jn = np.column_stack([(np.array(_section_map(m, x[0] + e * d[0], x[1] + e * d[1]), dtype=float) - f) / e
+                                  for d in np.eye(2)])
+            try:
+                step = np.linalg.solve(Jn, -f)
+            except np.linalg.LinAlgError:
+                break
+            x = x + np.clip(step, -0.05, 0.05)
+            if np.linalg.norm(step) < 1e-10:
+                ok = True
+                break
+        # h carries finite-difference noise (~1e-9): a residual below 1e-7 is a root
+        ok = ok or np.linalg.norm(np.array(_section_map(m, x[0], x[1]), dtype=float)) < 1e-7
+        if not ok:
+            continue
+        x = np.angle(np.exp(1j * x))
+        p = m.fk([0.0, x[0], x[1]])
+        if np.hypot(p[0], p[1]) < 1e-9:
+            continue
+        if not any(np.abs(np.angle(np.exp(1j * (x - y)))).max() < 1e-6 for y in found):
+            found.append(x)
+    return found

@@ -59,7 +59,7 @@ TABLES = [
 #: The tables that have no entry yet for a model, listed explicitly: asked for
 #: it they raise ModelNotAvailable (checked below); every other pair is checked.
 MISSING = {
-    Model.GENERAL: [singularities.MODELS, cusps.CUSP_POINTS, nodes.MODELS, aspects_mod.MODELS,
+    Model.GENERAL: [singularities.MODELS, nodes.MODELS, aspects_mod.MODELS,
                     float_pieces.MODELS, regions.MODELS, certify.MODELS,
                     classify_mod.CLASSIFIERS],
 }

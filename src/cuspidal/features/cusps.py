@@ -51,6 +51,7 @@ from numpy.typing import ArrayLike
 from cuspidal.base.numerics import sign_variations, sturm_chain
 from cuspidal.base.tolerances import COUNT_CHUNK, CUSP_REAL_ROOT_TOL
 from cuspidal.base.validation import check_supported, positive_array, real_array
+from cuspidal.features.general_cusps import general_cusp_points
 from cuspidal.features.offset_cusps import _count_cusps_flat_r3, _cusp_points_r3
 from cuspidal.features.sextic import (
     CuspPoints,
@@ -269,4 +270,5 @@ def _cusp_points_r0(m: Manipulator) -> CuspPoints:
 CUSP_POINTS: dict[Model, Callable[[Manipulator], CuspPoints]] = ModelTable("the cusp points", {
     Model.FAMILY: _cusp_points_r0,
     Model.OFFSET: _cusp_points_r3,
+    Model.GENERAL: general_cusp_points,
 })
