@@ -32,6 +32,8 @@ from cuspidal.classification.classify import classify
 from cuspidal.cli import csv_classify
 from cuspidal.cli.csv_classify import NUMBER, parse_length, parse_offset
 from cuspidal.explorer import sweep
+from cuspidal.features.cusps import cusp_points
+from cuspidal.model.choice import Model, ModelNotAvailable, model_of
 from cuspidal.model.kinematics import Manipulator
 from cuspidal.studies import (
     atlas,
@@ -143,6 +145,21 @@ def _offset(text: str) -> float:
         raise argparse.ArgumentTypeError(str(exc)) from None
 
 
+_DH_NAMES = ("alpha2", "alpha3", "d3", "d4", "r2", "r3", "r4")
+
+
+def _dh(text: str) -> Manipulator:
+    """``--dh alpha2,alpha3,d3,d4,r2,r3,r4``: modified DH, radians, lengths over d2."""
+    parts = text.split(",")
+    if len(parts) != len(_DH_NAMES) or not all(NUMBER.fullmatch(v.strip()) for v in parts):
+        raise argparse.ArgumentTypeError(f"must be seven decimal numbers {','.join(_DH_NAMES)} "
+                                         f"(radians, lengths over d2); got {text!r}")
+    try:
+        return Manipulator.from_dh(**dict(zip(_DH_NAMES, (float(v) for v in parts))))
+    except (TypeError, ValueError) as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
 class _Once(argparse.Action):
     """Store the value, refusing a second occurrence of the option."""
 
@@ -205,6 +222,9 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--r3", type=_offset, action=_Once, metavar="X",
                    help=f"r3/d2, the offset along the third joint axis: a decimal number, 0 (the "
                         f"default, the paper's family) or of absolute value in {supported}")
+    c.add_argument("--dh", type=_dh, action=_Once, metavar="A2,A3,D3,D4,R2,R3,R4",
+                   help="any 3R by its modified DH parameters (radians, lengths over d2) instead "
+                        "of --d3 --d4 --r2 --r3; for a general 3R only the cusps are computed so far")
     c.add_argument("--json", action="store_true", help="print the classification as JSON")
     c.add_argument("--csv", metavar="FILE", action=_Once,
                    help="classify every design of the CSV file FILE (format below) instead")
@@ -228,8 +248,8 @@ def _join_negative_values(argv: list[str]) -> list[str]:
     i = 0
     while i < len(argv):
         a = argv[i]
-        if a in _LENGTH_OPTIONS and i + 1 < len(argv) and argv[i + 1].startswith("-") \
-                and NUMBER.fullmatch(argv[i + 1]):
+        if a in _LENGTH_OPTIONS + ("--dh",) and i + 1 < len(argv) and argv[i + 1].startswith("-") \
+                and NUMBER.fullmatch(argv[i + 1].split(",")[0]):
             out.append(f"{a}={argv[i + 1]}")
             i += 2
             continue
@@ -247,8 +267,12 @@ def _check_classify_args(parser: argparse.ArgumentParser, args: argparse.Namespa
     """``--csv`` excludes the lengths and ``--json``; without it ``--d3 --d4 --r2`` are required."""
     given = [f"--{n}" for n in ("d3", "d4", "r2", "r3") if getattr(args, n) is not None]
     if args.csv is not None:
-        for other in given + (["--json"] if args.json else []):
+        for other in given + (["--json"] if args.json else []) + (["--dh"] if args.dh else []):
             parser.error(f"argument --csv: not allowed with argument {other}")
+        return
+    if args.dh is not None:
+        for other in given:
+            parser.error(f"argument --dh: not allowed with argument {other}")
         return
     for opt in ("out", "quiet"):
         if getattr(args, opt):
@@ -326,8 +350,10 @@ def _main(argv: list[str] | None) -> int:
     _check_classify_args(parser, args)
     if args.csv is not None:
         return _classify_file(args)
+    if args.dh is not None and model_of(args.dh) is Model.GENERAL:
+        return _classify_general(args.dh, args.json)
     r3 = 0.0 if args.r3 is None else args.r3
-    m = Manipulator(d3=args.d3, d4=args.d4, r2=args.r2, r3=r3)  # the values are checked by the parser
+    m = args.dh or Manipulator(d3=args.d3, d4=args.d4, r2=args.r2, r3=r3)  # checked by the parser
     try:
         result = classify(m)
     except Exception as exc:  # noqa: BLE001 - any failure is one line, exit 3
@@ -336,6 +362,23 @@ def _main(argv: list[str] | None) -> int:
         print(json.dumps({"schema": JSON_SCHEMA, "version": __version__, **result.as_dict()}, indent=2))
     else:
         print(result)
+    return 0
+
+
+def _classify_general(m: Manipulator, as_json: bool) -> int:
+    """What is implemented for a general 3R (the cusps); the rest reported as not yet available."""
+    try:
+        n = len(cusp_points(m))
+    except ModelNotAvailable as exc:
+        return _fail(f"unresolved for {m}: {exc}")
+    missing = "aspects, nodes, regions, genericity, homotopy, posture changes"
+    if as_json:
+        print(json.dumps({"schema": JSON_SCHEMA, "version": __version__, "manipulator": repr(m),
+                          "model": "general 3R", "n_cusps": n,
+                          "not_yet_available": missing.split(", ")}, indent=2))
+        return 0
+    print(f"{m}: a general 3R\n  cusp points: {n} ({'a cusp: cuspidal if generic' if n else 'none'})\n"
+          f"  not yet available for a general 3R: {missing}")
     return 0
 
 
