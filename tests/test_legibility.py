@@ -12,6 +12,7 @@ from __future__ import annotations
 import base64
 import io
 import json
+import re
 import struct
 from itertools import combinations
 from pathlib import Path

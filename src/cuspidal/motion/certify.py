@@ -16,7 +16,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from cuspidal.base.validation import real_array
-from cuspidal.model.choice import Model, model_of
+from cuspidal.model.choice import Model, ModelTable, model_of
 from cuspidal.model.kinematics import Manipulator, check_manipulator, det_jacobian
 from cuspidal.motion.offset_certify import (
     offset_det_gradient,
@@ -165,4 +165,7 @@ class DetBounds:
 #: the paper's family at ``r3 = 0`` (``W_max = d3 + d4``; the family's own copy,
 #: removed, agreed to 5e-16 relative on 2,000 seeded manipulators).
 _WITH_R3 = DetBounds(offset_det_gradient, offset_lipschitz_bound, offset_hessian_bound)
-MODELS: dict[Model, DetBounds] = {Model.FAMILY: _WITH_R3, Model.OFFSET: _WITH_R3}
+MODELS: dict[Model, DetBounds] = ModelTable("the bounds of det J (certify)", {
+    Model.FAMILY: _WITH_R3,
+    Model.OFFSET: _WITH_R3,
+})
