@@ -101,15 +101,6 @@ DEVELOPER_WORDS = (
 #: Known violations, not mended yet: (rule, page) -> (reason, the offending texts).
 #: Each text must still occur (a stale entry fails), and nothing else may.
 KNOWN: dict[tuple[str, str], tuple[str, tuple[str, ...]]] = {
-    ('code-names', '01_introduction'): (
-        (
-            "the front page's line to the PDF edition, written by the citation extension (bei"
-            'ng reworked: a PDF link only where the PDF exists)'
-        ),
-        (
-            'cuspidal.pdf',
-        ),
-    ),
     ('code-names', '04_analysis'): (
         "text written by hidden code of the chapter (the glued sweep note, the surfaces' table), not yet reworded",
         (
@@ -168,22 +159,6 @@ KNOWN: dict[tuple[str, str], tuple[str, tuple[str, ...]]] = {
             '`2(0,0)`',
         ),
     ),
-    ('code-names', 'how_to_cite'): (
-        'the version and PDF sentence of the page, and a caption quoted from the tutorial, not yet reworded',
-        (
-            '`cuspidal`',
-            '`cuspidal.__version__`',
-            '`cuspidal.pdf`',
-            '`make pdf`',
-            'plot_manipulator',
-        ),
-    ),
-    ('developer-words', '01_introduction'): (
-        "the front page's line to the PDF edition (see code-names)",
-        (
-            'make pdf',
-        ),
-    ),
     ('developer-words', '08_your_manipulator'): (
         "the tutorial's install steps, not yet pointed to the appendix",
         (
@@ -196,12 +171,6 @@ KNOWN: dict[tuple[str, str], tuple[str, tuple[str, ...]]] = {
         'the speed of the closed forms referred to the benchmarks, not yet moved to the appendix',
         (
             'benchmarks',
-        ),
-    ),
-    ('developer-words', 'how_to_cite'): (
-        "the page's PDF sentence (see code-names)",
-        (
-            'make pdf',
         ),
     ),
     ('wide-code', '08_your_manipulator'): (
@@ -274,13 +243,6 @@ KNOWN: dict[tuple[str, str], tuple[str, tuple[str, ...]]] = {
         ),
         (
             'assert mixed <= exact[surface], sorted(',
-        ),
-    ),
-    ('raw-output', '01_introduction'): (
-        'a printed result; a glued sentence, table or formula needs the chapter re-executed, not done yet',
-        (
-            'plain-text output: cuspidal 0.1.0',
-            'plain-text output: second surface as printed: total degree 8 in (d3, r2, d4), 14 terms',
         ),
     ),
     ('raw-output', '02_preliminaries'): (
