@@ -179,19 +179,6 @@ KNOWN: dict[tuple[str, str], tuple[str, tuple[str, ...]]] = {
             'make book     # creates .venv from the pinned lock, installs cuspidal (editable), builds the book',
         ),
     ),
-    ('glue-assert', '02_preliminaries'): (
-        (
-            'a visible cell that guards the prose; hiding it (remove-input) is the visible-pl'
-            'umbing part of issue 20, not done yet'
-        ),
-        (
-            'glue(',
-            'assert b_row[2] == max(',
-            'glue("b_n_sol", word(max(int(v) for v in b_row[3].split(" or "))), display=False)',
-            'assert {homotopy_class(singular_curves(example(f))) for f in gq_paper} == {',
-            'assert all(printed[f].startswith("n.g") for f in ng)',
-        ),
-    ),
     ('glue-assert', '03_problem_formulation'): (
         (
             'a visible cell that guards the prose; hiding it (remove-input) is the visible-pl'
@@ -243,26 +230,6 @@ KNOWN: dict[tuple[str, str], tuple[str, tuple[str, ...]]] = {
         ),
         (
             'assert mixed <= exact[surface], sorted(',
-        ),
-    ),
-    ('raw-output', '02_preliminaries'): (
-        'a printed result; a glued sentence, table or formula needs the chapter re-executed, not done yet',
-        (
-            'plain-text output: Figure 1 manipulator: d3 = 2, d4 = 1.5, r2 = 1',
-            'plain-text output: Figure 1: det J == d4 F1 F2 to 1e-12 (relative): True; independent of theta1: True',
-            (
-                'plain-text output: Figure 1: 2 aspects (strict), 2 merged at crossings, 0 crossi'
-                'ng points of singular curves'
-            ),
-            'plain-text output: rho in [0.010, 0.119]: 0 solutions',
-            (
-                'plain-text output: region with 0 solutions (outside the workspace), interior poi'
-                'nt (rho, z) = (1.000, 4.500)'
-            ),
-            'plain-text output: loop: circle of radius 0.2893 around C3 = (1.3555, +0.5047)',
-            'plain-text output: posture_change_path(Table 4 (a)) raises ValueError:',
-            'plain-text output: L1: homotopy class (1, 0)',
-            'plain-text output: L1 backwards: (-1, 0)',
         ),
     ),
     ('raw-output', '05_examples'): (
