@@ -179,23 +179,6 @@ KNOWN: dict[tuple[str, str], tuple[str, tuple[str, ...]]] = {
             'make book     # creates .venv from the pinned lock, installs cuspidal (editable), builds the book',
         ),
     ),
-    ('glue-assert', '03_problem_formulation'): (
-        (
-            'a visible cell that guards the prose; hiding it (remove-input) is the visible-pl'
-            'umbing part of issue 20, not done yet'
-        ),
-        (
-            'assert sp.expand(symbolic_family.det_jacobian() + S.d4 * F1 * F2) == 0',
-            'assert (',
-            'assert sp.expand(pap1 - surf["A_zero"]) == 0  # the first printed surface is A_0',
-            'assert all(r.value > last_zone for r in others)',
-            'glue(f"zone_b{n}", Markdown(f"$d_3={sp.latex(exact)}$"), display=False)',
-            'glue(f"cross_{n}", same + diff, display=False)',
-            'glue(f"change_{n}", diff, display=False)',
-            'assert all(changes[n][0] == 0 for n in ("cusp_on_z0_plus", "cusp_on_z0_minus"))',
-            'assert all(changes[n][1] == 0 for n in ("lead_S", "A_zero"))',
-        ),
-    ),
     ('glue-assert', '06_conclusions'): (
         (
             'a visible cell that guards the prose; hiding it (remove-input) is the visible-pl'
