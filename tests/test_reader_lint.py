@@ -101,15 +101,6 @@ DEVELOPER_WORDS = (
 #: Known violations, not mended yet: (rule, page) -> (reason, the offending texts).
 #: Each text must still occur (a stale entry fails), and nothing else may.
 KNOWN: dict[tuple[str, str], tuple[str, tuple[str, ...]]] = {
-    ('code-names', '04_analysis'): (
-        "text written by hidden code of the chapter (the glued sweep note, the surfaces' table), not yet reworded",
-        (
-            '`data/samples.csv`',
-            '`cad.locate_cell`',
-            'cusp_on_z0_minus',
-            'cusp_on_z0_plus',
-        ),
-    ),
     ('code-names', '05_examples'): (
         'headers of the evidence table of (b), written by a code cell, not yet reworded',
         (
