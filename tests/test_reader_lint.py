@@ -150,24 +150,10 @@ KNOWN: dict[tuple[str, str], tuple[str, tuple[str, ...]]] = {
             '`2(0,0)`',
         ),
     ),
-    ('developer-words', '08_your_manipulator'): (
-        "the tutorial's install steps, not yet pointed to the appendix",
-        (
-            'make book',
-            'make test',
-            'unit tests',
-        ),
-    ),
     ('developer-words', '09_after_the_paper'): (
         'the speed of the closed forms referred to the benchmarks, not yet moved to the appendix',
         (
             'benchmarks',
-        ),
-    ),
-    ('wide-code', '08_your_manipulator'): (
-        "the tutorial's install command with its comment on one line",
-        (
-            'make book     # creates .venv from the pinned lock, installs cuspidal (editable), builds the book',
         ),
     ),
     ('glue-assert', '06_conclusions'): (
@@ -186,15 +172,6 @@ KNOWN: dict[tuple[str, str], tuple[str, tuple[str, ...]]] = {
             'assert all(paper_by[c]["n_cusps"] == "2" for c in cusp) and counts == [4] * len(cusp)',
             'assert all(cls_by[c]["n_aspects_merged"] == paper_by[c]["n_aspects"] for c in conv)',
             'assert set(strict) <= {"5", "6"}',
-        ),
-    ),
-    ('glue-assert', '08_your_manipulator'): (
-        (
-            'a visible cell that guards the prose; hiding it (remove-input) is the visible-pl'
-            'umbing part of issue 20, not done yet'
-        ),
-        (
-            'assert "2*d3 - 3" in {z.name for z in cad.cad().zones}  # d3 = 1.5 is a zone boundary',
         ),
     ),
     ('glue-assert', '11_explorer'): (
