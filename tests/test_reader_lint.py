@@ -142,14 +142,6 @@ KNOWN: dict[tuple[str, str], tuple[str, tuple[str, ...]]] = {
             'count_cusps',
         ),
     ),
-    ('code-names', '10_relaxing_r3'): (
-        "chapter 10: the homotopy classes set in code font, and the classification named by its function",
-        (
-            '`classify`',
-            '`1(0,0)+2(1,0)`',
-            '`2(0,0)`',
-        ),
-    ),
     ('developer-words', '09_after_the_paper'): (
         'the speed of the closed forms referred to the benchmarks, not yet moved to the appendix',
         (
