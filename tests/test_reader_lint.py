@@ -101,13 +101,6 @@ DEVELOPER_WORDS = (
 #: Known violations, not mended yet: (rule, page) -> (reason, the offending texts).
 #: Each text must still occur (a stale entry fails), and nothing else may.
 KNOWN: dict[tuple[str, str], tuple[str, tuple[str, ...]]] = {
-    ('code-names', '05_examples'): (
-        'headers of the evidence table of (b), written by a code cell, not yet reworded',
-        (
-            'n_ik',
-            'fk(theta)',
-        ),
-    ),
     ('code-names', '06_conclusions'): (
         (
             'errata prose, edited on another branch at the same time; the chapter-10 link tit'
@@ -173,20 +166,6 @@ KNOWN: dict[tuple[str, str], tuple[str, tuple[str, ...]]] = {
         ),
         (
             'assert mixed <= exact[surface], sorted(',
-        ),
-    ),
-    ('raw-output', '05_examples'): (
-        'a printed result; a glued sentence, table or formula needs the chapter re-executed, not done yet',
-        (
-            'plain-text output: point (x, y, z) = (1.01843, 0, 0.02000); n_ik = 4',
-            'plain-text output: $ python -m cuspidal classify --d3 0.21 --d4 0.05 --r2 0.1',
-            'plain-text output: $ python -m cuspidal classify --d3 0.21 --d4 0.25 --r2 0.19',
-            'plain-text output: $ python -m cuspidal classify --d3 0.21 --d4 0.21 --r2 0.2',
-            'plain-text output: $ python -m cuspidal classify --d3 1.36 --d4 0.75 --r2 0.35',
-            'plain-text output: $ python -m cuspidal classify --d3 0.75 --d4 0.85 --r2 0.52',
-            'plain-text output: $ python -m cuspidal classify --d3 1.11 --d4 1.4 --r2 0.13',
-            'plain-text output: $ python -m cuspidal classify --d3 1.97 --d4 0.1 --r2 1',
-            'plain-text output: $ python -m cuspidal classify --d3 1.97 --d4 1.54 --r2 1',
         ),
     ),
     ('raw-output', '06_conclusions'): (
