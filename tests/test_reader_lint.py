@@ -101,18 +101,6 @@ DEVELOPER_WORDS = (
 #: Known violations, not mended yet: (rule, page) -> (reason, the offending texts).
 #: Each text must still occur (a stale entry fails), and nothing else may.
 KNOWN: dict[tuple[str, str], tuple[str, tuple[str, ...]]] = {
-    ('code-names', '06_conclusions'): (
-        (
-            'errata prose, edited on another branch at the same time; the chapter-10 link tit'
-            "le comes from its heading's math"
-        ),
-        (
-            '`data/split_cells.csv`',
-            '`cuspidal.studies.examples.rounding_box_cells`',
-            'nodes_on_z0',
-            'r_3',
-        ),
-    ),
     ('code-names', '07_parameter_atlas'): (
         "the precomputation's command and files in the prose, not yet moved to the appendix",
         (
@@ -141,24 +129,6 @@ KNOWN: dict[tuple[str, str], tuple[str, tuple[str, ...]]] = {
             'benchmarks',
         ),
     ),
-    ('glue-assert', '06_conclusions'): (
-        (
-            'a visible cell that guards the prose; hiding it (remove-input) is the visible-pl'
-            'umbing part of issue 20, not done yet'
-        ),
-        (
-            'assert sp.simplify(derived["m3"] / printed_m3) == syms["d4"]  # one factor d4 missing',
-            'glue("disc_missing", Markdown(f"${sp.latex(missing)}$"), display=False)',
-            'glue("disc_n_printed", len(sp.Add.make_args(sp.expand(printed_s2))), display=False)',
-            'assert PRINTED < set(level3)',
-            'glue("n_level3", len(level3), display=False)',
-            'glue(',
-            'assert all(paper_by[c]["n_ik_max"] == "2" and cls_by[c]["n_ik_max"] == "4" for c in nik)',
-            'assert all(paper_by[c]["n_cusps"] == "2" for c in cusp) and counts == [4] * len(cusp)',
-            'assert all(cls_by[c]["n_aspects_merged"] == paper_by[c]["n_aspects"] for c in conv)',
-            'assert set(strict) <= {"5", "6"}',
-        ),
-    ),
     ('glue-assert', '11_explorer'): (
         (
             'a visible cell that guards the prose; hiding it (remove-input) is the visible-pl'
@@ -166,23 +136,6 @@ KNOWN: dict[tuple[str, str], tuple[str, tuple[str, ...]]] = {
         ),
         (
             'assert mixed <= exact[surface], sorted(',
-        ),
-    ),
-    ('raw-output', '06_conclusions'): (
-        'a printed result; a glued sentence, table or formula needs the chapter re-executed, not done yet',
-        (
-            'plain-text output: 50 cells cut: 19 by d4 = d3, 45 by nodes_on_z0',
-            (
-                'plain-text output: 15 cells printed binary are quaternary, class 4(1,0); Table 4'
-                ' (b): 4 IK solutions, class 4(1,0)'
-            ),
-            'plain-text output: (1,2,7): printed 2 aspects; computed 4 (strict and merged), 50 points: 4',
-            'plain-text output: cells printed with 2 cusps: (3,1,7), (3,2,7), (3,3,7), (4,1,7), (4,2,7), (5,1,7)',
-            'plain-text output: 37 cells: printed 4 = merged count; strict counts 5 in 30 cells, 6 in 7 cells',
-            (
-                "plain-text output: Table 4 (c): on the surface 'd3 = d4 (the F1 lines appear)'; "
-                '3 merged, 4 strict aspects'
-            ),
         ),
     ),
     ('raw-output', '07_parameter_atlas'): (
