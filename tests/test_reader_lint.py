@@ -101,16 +101,6 @@ DEVELOPER_WORDS = (
 #: Known violations, not mended yet: (rule, page) -> (reason, the offending texts).
 #: Each text must still occur (a stale entry fails), and nothing else may.
 KNOWN: dict[tuple[str, str], tuple[str, tuple[str, ...]]] = {
-    ('code-names', '07_parameter_atlas'): (
-        "the precomputation's command and files in the prose, not yet moved to the appendix",
-        (
-            '`cuspidal data atlas`',
-            '`data/atlas_<slice>.csv`',
-            '`data/atlas_*.csv`',
-            '`classify`',
-            '`cuspidal.classify`',
-        ),
-    ),
     ('code-names', '09_after_the_paper'): (
         "the closed forms named by their functions in the prose and in the check's output, not yet reworded",
         (
@@ -136,19 +126,6 @@ KNOWN: dict[tuple[str, str], tuple[str, tuple[str, ...]]] = {
         ),
         (
             'assert mixed <= exact[surface], sorted(',
-        ),
-    ),
-    ('raw-output', '07_parameter_atlas'): (
-        'a printed result; a glued sentence, table or formula needs the chapter re-executed, not done yet',
-        (
-            "plain-text output: 8 slices, 51200 classified manipulators; 105 cells in the paper's tables",
-            'plain-text output: share of each slice (200x200 grid) with 0 / 2 / 4 cusps',
-            'plain-text output: combinations found on the grids:',
-            'plain-text output: column (d3, r2) = (1.36, 0.35): 112 values of d4 in the cells (4,1,1) to (4,1,7)',
-            'plain-text output: 94 of 105 cells hit by the grids',
-            'plain-text output: cells not hit by any grid point: 11',
-            'plain-text output: non-cuspidal grid points: 17747; quaternary among them: 13076 (73.7 %)',
-            'plain-text output: grid points where classify could not resolve the regions: 0 of 51200',
         ),
     ),
     ('raw-output', '09_after_the_paper'): (
