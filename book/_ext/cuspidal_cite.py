@@ -336,9 +336,9 @@ def _front_line(app: Sphinx, docname: str) -> nodes.Node:
     html = addnodes.only(expr="html")
     hpara = nodes.paragraph(classes=["cuspidal-pdf"])
     uri = "../" * docname.count("/") + PDF_NAME
-    hpara += nodes.Text("The whole book is also one ")
+    hpara += nodes.Text("The whole book is also a single PDF file, the ")
     hpara += nodes.reference("", "PDF edition", refuri=uri, classes=["download"])
-    hpara += nodes.Text(", when it has been built (see ")
+    hpara += nodes.Text(", once it has been built (see ")
     hpara += addnodes.pending_xref("", nodes.inline("", "Reproducing this book"),
                                    refdomain="std", reftype="doc",
                                    reftarget="/book/reproducing", refexplicit=True,
