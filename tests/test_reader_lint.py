@@ -101,24 +101,6 @@ DEVELOPER_WORDS = (
 #: Known violations, not mended yet: (rule, page) -> (reason, the offending texts).
 #: Each text must still occur (a stale entry fails), and nothing else may.
 KNOWN: dict[tuple[str, str], tuple[str, tuple[str, ...]]] = {
-    ('code-names', '09_after_the_paper'): (
-        "the closed forms named by their functions in the prose and in the check's output, not yet reworded",
-        (
-            '`criteria.n_nodes`',
-            '`criteria.has_void`',
-            '`criteria.topology_domains`',
-            '`classify`',
-            '`criteria.design_criteria`',
-            'cusp_count',
-            'count_cusps',
-        ),
-    ),
-    ('developer-words', '09_after_the_paper'): (
-        'the speed of the closed forms referred to the benchmarks, not yet moved to the appendix',
-        (
-            'benchmarks',
-        ),
-    ),
     ('glue-assert', '11_explorer'): (
         (
             'a visible cell that guards the prose; hiding it (remove-input) is the visible-pl'
@@ -126,16 +108,6 @@ KNOWN: dict[tuple[str, str], tuple[str, tuple[str, ...]]] = {
         ),
         (
             'assert mixed <= exact[surface], sorted(',
-        ),
-    ),
-    ('raw-output', '09_after_the_paper'): (
-        'a printed result; a glued sentence, table or formula needs the chapter re-executed, not done yet',
-        (
-            'plain-text output: cusp_count vs count_cusps (Sturm): 0 disagreements in 200000',
-            (
-                'plain-text output: d3 = 0.5: non-cuspidal quaternary points of the map: 89, mean'
-                ' 4-solution share 0.30, mean'
-            ),
         ),
     ),
     ('raw-output', '11_explorer'): (
