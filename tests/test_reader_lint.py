@@ -101,28 +101,6 @@ DEVELOPER_WORDS = (
 #: Known violations, not mended yet: (rule, page) -> (reason, the offending texts).
 #: Each text must still occur (a stale entry fails), and nothing else may.
 KNOWN: dict[tuple[str, str], tuple[str, tuple[str, ...]]] = {
-    ('glue-assert', '11_explorer'): (
-        (
-            'a visible cell that guards the prose; hiding it (remove-input) is the visible-pl'
-            'umbing part of issue 20, not done yet'
-        ),
-        (
-            'assert mixed <= exact[surface], sorted(',
-        ),
-    ),
-    ('raw-output', '11_explorer'): (
-        'a printed result; a glued sentence, table or formula needs the chapter re-executed, not done yet',
-        (
-            (
-                'plain-text output: largest cells: (5,1,2) 15.7 %, (1,5,7) 11.8 %, (5,1,7) 7.2 %,'
-                ' (5,1,3) 7.2 %, (2,4,6) 4.5 %,'
-            ),
-            (
-                'plain-text output: cells mixed in genericity on the grid: (1,1,4) (1,2,4) (1,3,3'
-                ') (1,3,4) (1,4,3) (1,5,3) (2,1,4)'
-            ),
-        ),
-    ),
 }
 
 # --- reading the HTML ---------------------------------------------------------
