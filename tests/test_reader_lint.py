@@ -100,8 +100,8 @@ DEVELOPER_WORDS = (
 
 #: Known violations, not mended yet: (rule, page) -> (reason, the offending texts).
 #: Each text must still occur (a stale entry fails), and nothing else may.
-KNOWN: dict[tuple[str, str], tuple[str, tuple[str, ...]]] = {
-}
+#: (None are left: every violation the lint found at its introduction is mended.)
+KNOWN: dict[tuple[str, str], tuple[str, tuple[str, ...]]] = {}
 
 # --- reading the HTML ---------------------------------------------------------
 
