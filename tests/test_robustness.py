@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from cuspidal import Manipulator, classify, count_cusps, workspace_regions
-from cuspidal.base.tolerances import SUPPORTED_MAX, SUPPORTED_MIN
+from cuspidal.base.validation import SUPPORTED_MAX, SUPPORTED_MIN
 from cuspidal.cad import locate_cell
 from cuspidal.classification.result import UnresolvedError
 

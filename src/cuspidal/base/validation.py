@@ -11,9 +11,30 @@ import numbers
 
 import numpy as np
 
-from cuspidal.base.tolerances import SUPPORTED_MAX, SUPPORTED_MIN
+# --- the supported range of the parameters ---------------------------------------
+
+#: Smallest and largest length (over ``d2``) of each of ``d3, d4, r2`` that
+#: :func:`cuspidal.classify`, :func:`cuspidal.workspace_regions`,
+#: :func:`cuspidal.count_cusps` and :func:`cuspidal.cad.locate_cell` accept;
+#: outside it they raise one ``ValueError`` naming the parameter and this
+#: range.  Chosen from seeded scans (each parameter log-uniform, one pushed to
+#: an end of the range, every cusp count checked against an 80-digit mpmath
+#: count): beyond ``1e6`` the sweep hangs (``d4 >= 1e6``: minutes from
+#: ``1e16``), fails (``r2 <= 1e-6``) or the cusp count is wrong (``d3 >=
+#: 1e10``, ``r2 <= 3e-13``).  Inside ``[1e-5, 1e5]`` every cusp count was
+#: right and every call returned within the time bound; the range also holds
+#: every point that the cell sweep draws (``2e-5 .. 9e3``).  The region sweep
+#: in doubles resolves ratios of the lengths up to about ``1e3`` (no failure
+#: in ``[1e-2, 1e2]``); at larger ratios, as next to a surface, it can fail its
+#: own consistency checks and is then redone at raised precision
+#: (:data:`cuspidal.base.tolerances.PRECISE_DPS`); no point of the seeded
+#: scans was left unresolved.  The paper's family lives in ``(0, 4]``.
+SUPPORTED_MIN = 1e-5
+SUPPORTED_MAX = 1e5
 
 __all__ = [
+    "SUPPORTED_MIN",
+    "SUPPORTED_MAX",
     "validate_length",
     "validate_offset",
     "validate_signed",

@@ -16,8 +16,7 @@ from functools import lru_cache
 import numpy as np
 import sympy as sp
 
-from cuspidal.base.tolerances import SUPPORTED_MAX, SUPPORTED_MIN
-from cuspidal.base.validation import supported_range_message
+from cuspidal.base.validation import SUPPORTED_MAX, SUPPORTED_MIN, supported_range_message
 
 from .decomposition import cad
 from .flintpoly import frac, specialise, univariate

@@ -89,8 +89,8 @@ from functools import lru_cache
 import numpy as np
 
 from cuspidal import criteria
-from cuspidal.base.tolerances import BATCH_CHUNK, SUPPORTED_MAX, SUPPORTED_MIN
-from cuspidal.base.validation import check_supported, positive_array, real_array
+from cuspidal.base.tolerances import BATCH_CHUNK
+from cuspidal.base.validation import SUPPORTED_MAX, SUPPORTED_MIN, check_supported, positive_array, real_array
 from cuspidal.cad import locate_cells
 from cuspidal.classification.batch_signs import signs
 from cuspidal.classification.classify import classify

@@ -74,7 +74,7 @@ def classify(m: Manipulator | tuple) -> Classification:
     ValueError
         If a length is not a finite real > 0, or outside the supported range
         ``[SUPPORTED_MIN, SUPPORTED_MAX] = [1e-5, 1e5]`` of
-        :mod:`cuspidal.base.tolerances` (the message names the parameter and the
+        :mod:`cuspidal.base.validation` (the message names the parameter and the
         range); if ``r3`` is not a finite real, or ``r3 != 0`` with ``|r3|``
         outside that range.
     UnresolvedError

@@ -13,7 +13,8 @@ from fractions import Fraction
 
 import numpy as np
 
-from cuspidal.base.tolerances import SIDE_DISTANCES, SUPPORTED_MAX, SUPPORTED_MIN
+from cuspidal.base.tolerances import SIDE_DISTANCES
+from cuspidal.base.validation import SUPPORTED_MAX, SUPPORTED_MIN
 from cuspidal.classification.degeneracy import classify_sides
 from cuspidal.classification.result import Classification, UnresolvedError
 from cuspidal.features.aspects import aspects

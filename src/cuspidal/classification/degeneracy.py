@@ -11,7 +11,7 @@ from collections.abc import Callable
 import numpy as np
 
 from cuspidal.base import tolerances
-from cuspidal.base.tolerances import SUPPORTED_MAX, SUPPORTED_MIN
+from cuspidal.base.validation import SUPPORTED_MAX, SUPPORTED_MIN
 from cuspidal.classification.result import Classification, UnresolvedError
 from cuspidal.model.kinematics import Manipulator
 from cuspidal.singular import surfaces

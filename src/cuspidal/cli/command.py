@@ -27,7 +27,7 @@ import sys
 
 from cuspidal import __version__, cad
 from cuspidal.base import paths, tables
-from cuspidal.base.tolerances import SUPPORTED_MAX, SUPPORTED_MIN
+from cuspidal.base.validation import SUPPORTED_MAX, SUPPORTED_MIN
 from cuspidal.classification.classify import classify
 from cuspidal.cli import csv_classify
 from cuspidal.cli.csv_classify import NUMBER, parse_length, parse_offset

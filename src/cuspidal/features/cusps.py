@@ -139,7 +139,7 @@ def count_cusps(d3: ArrayLike, d4: ArrayLike, r2: ArrayLike, r3: ArrayLike = 0.0
     ValueError
         If ``r3`` holds NaN or an infinity (the message names ``r3``), or a
         length is not finite and > 0, or outside the supported range
-        ``[SUPPORTED_MIN, SUPPORTED_MAX]`` of :mod:`cuspidal.base.tolerances` (the
+        ``[SUPPORTED_MIN, SUPPORTED_MAX]`` of :mod:`cuspidal.base.validation` (the
         message names the parameter, the index of the first bad entry and
         the range), or the parameters do not broadcast.
 

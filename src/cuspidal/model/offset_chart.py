@@ -11,8 +11,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from cuspidal.base.numerics import wrap
-from cuspidal.base.tolerances import SUPPORTED_MAX, SUPPORTED_MIN
-from cuspidal.base.validation import real_array
+from cuspidal.base.validation import SUPPORTED_MAX, SUPPORTED_MIN, real_array
 from cuspidal.model.choice import Model, model_of
 from cuspidal.model.kinematics import Manipulator, check_manipulator
 

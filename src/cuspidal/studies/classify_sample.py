@@ -25,7 +25,7 @@ import multiprocessing as mp
 import numpy as np
 
 from cuspidal.base import paths, tables
-from cuspidal.base.tolerances import SUPPORTED_MAX, SUPPORTED_MIN
+from cuspidal.base.validation import SUPPORTED_MAX, SUPPORTED_MIN
 from cuspidal.classification.classify import classify
 from cuspidal.classification.result import UnresolvedError
 from cuspidal.singular import surfaces

@@ -166,7 +166,7 @@ def workspace_regions(m: Manipulator) -> Regions:
         If ``m`` is not a Manipulator.
     ValueError
         If a length is outside the supported range ``[SUPPORTED_MIN,
-        SUPPORTED_MAX]`` (:mod:`cuspidal.base.tolerances`).
+        SUPPORTED_MAX]`` (:mod:`cuspidal.base.validation`).
     RuntimeError
         If the sweep fails its own consistency checks (two samples of one
         region with different counts, cusps without a region of four
