@@ -29,7 +29,7 @@ INDEX   := $(BUILD)/html/index.html
 
 help:
 	@echo "make book       build the HTML book (notebooks executed on 2 workers, cached) -> $(INDEX)"
-	@echo "make test       ruff, unit tests (tests/, slow ones excluded) and nbval over book/*.ipynb"
+	@echo "make test       ruff, unit tests (tests/, slow ones excluded) and nbval over book/*.ipynb (unchanged notebooks skipped; FULL=1 runs all)"
 	@echo "make test-slow  the slow unit tests (CI runs them too)"
 	@echo "make notebooks  re-execute book/*.ipynb in place (commit the outputs)"
 	@echo "make browser    headless-chromium check of the built book (after make book)"
@@ -124,11 +124,18 @@ pdf: $(STAMP) tex
 # --dist loadfile keeps a notebook's cells in order in one kernel).
 # `make test-slow`: the slow tests; CI (.ci/run) runs both.
 # pytest exits 5 when it collects nothing: that is reported as a failure.
+# Warm loop: `make test` does not re-execute a notebook whose inputs (the
+# notebook, the rest of book/, src/ and the installed package, data/, the lock,
+# the installed versions; see conftest.py) are unchanged since it last passed
+# nbval on this machine (stamps in .cache/nbval, git-ignored), and prints one
+# line for each. `make test FULL=1`, CI=true (.ci/run) and a fresh clone run
+# every notebook.
 XDIST := -n 2 --dist loadfile
 NBVAL := --nbval --nbval-current-env --sanitize-with $(SANITIZE)
+NBVAL_WARM := $(if $(or $(FULL),$(filter true 1,$(CI))),,--nbval-skip-unchanged)
 
 test: lint $(STAMP)
-	$(call pytest,$(XDIST) -m "not slow and not browser and not pdf" $(NBVAL) tests book)
+	$(call pytest,$(XDIST) -m "not slow and not browser and not pdf" $(NBVAL) $(NBVAL_WARM) tests book)
 
 # run pytest, turning its exit code 5 ("no tests collected") into a loud error
 define pytest
@@ -147,7 +154,7 @@ nbval: $(STAMP)
 	$(call pytest,$(XDIST) $(NBVAL) -o addopts= book)
 
 lint: $(STAMP)
-	$(VENV)/bin/ruff check src tests benchmarks
+	$(VENV)/bin/ruff check src tests benchmarks conftest.py
 
 browser: $(STAMP)
 	$(call pytest,-m browser -o addopts= tests/test_browser.py tests/test_explorer_browser.py tests/test_reader_lint.py)
@@ -184,7 +191,7 @@ notebooks: $(STAMP)
 	done
 
 clean:
-	rm -rf $(BUILD) book/figures book/_static_vendor .pytest_cache .hypothesis
+	rm -rf $(BUILD) book/figures book/_static_vendor .pytest_cache .hypothesis .cache/nbval
 	find . -path ./.venv -prune -o -name __pycache__ -type d -print | xargs rm -rf
 
 # --- the dense atlas (dask.distributed) and the explorer page ------------------
