@@ -104,8 +104,8 @@ def test_cli_could_not_compute_one_line_exit_3(capsys, monkeypatch):
 def test_cli_version_and_help(capsys):
     from cuspidal import __version__
 
-    proc = python_m_cuspidal("--version")
-    assert proc.returncode == 0 and proc.stdout.strip() == f"cuspidal {__version__}"
+    code, out, _ = run_main(["--version"], capsys)
+    assert code == 0 and out.strip() == f"cuspidal {__version__}"
     code, out, _ = run_main(["classify", "--help"], capsys)
     assert code == 0
     assert "cuspidal classify --d3 2 --d4 1.5 --r2 1" in out
@@ -331,10 +331,24 @@ def test_csv_row_that_cannot_be_classified(tmp_path, capsys, monkeypatch):
     assert [r["line"] for r in csv.DictReader(io.StringIO(out))] == ["3"]
 
 
-def test_csv_header_only_is_an_empty_table(tmp_path):
-    proc = _csv_run(tmp_path, "d3,d4,r2\n")
-    assert proc.returncode == 0 and proc.stderr == ""
-    assert proc.stdout.splitlines()[0].startswith("line,d3,d4,r2,n_cusps") and len(proc.stdout.splitlines()) == 1
+def _csv_main(tmp_path, capsys, text: str | bytes | None) -> tuple[int, str, str]:
+    """``main(["classify", "--csv", FILE])`` in this process (FILE missing when text is None).
+
+    In-process like :func:`run_main` (no traceback can hide: an exception fails
+    the test); the real entry point on a CSV file is :func:`_csv_run`, above.
+    """
+    path = tmp_path / "designs.csv"
+    if isinstance(text, bytes):
+        path.write_bytes(text)
+    elif text is not None:
+        path.write_text(text, encoding="utf-8")
+    return run_main(["classify", "--csv", str(path)], capsys)
+
+
+def test_csv_header_only_is_an_empty_table(tmp_path, capsys):
+    code, out, err = _csv_main(tmp_path, capsys, "d3,d4,r2\n")
+    assert code == 0 and err == ""
+    assert out.splitlines()[0].startswith("line,d3,d4,r2,n_cusps") and len(out.splitlines()) == 1
 
 
 @pytest.mark.parametrize("text, needle", [
@@ -346,16 +360,12 @@ def test_csv_header_only_is_an_empty_table(tmp_path):
     (b"d3,d4,r2\n\xff\xfe,1,1\n", "not UTF-8 text"),
     (None, "no such file"),
 ])
-def test_csv_unusable_file_one_line_exit_2(tmp_path, text, needle):
-    if text is None:
-        proc = subprocess.run([sys.executable, "-m", "cuspidal", "classify", "--csv", str(tmp_path / "none.csv")],
-                              capture_output=True, text=True, timeout=60)
-    else:
-        proc = _csv_run(tmp_path, text)
-    assert proc.returncode == 2 and proc.stdout == ""
-    lines = proc.stderr.strip().splitlines()
+def test_csv_unusable_file_one_line_exit_2(tmp_path, capsys, text, needle):
+    code, out, err = _csv_main(tmp_path, capsys, text)
+    assert code == 2 and out == ""
+    lines = err.strip().splitlines()
     assert len(lines) == 1 and needle in lines[0] and lines[0].startswith("cuspidal: error: ")
-    assert "Traceback" not in proc.stderr
+    assert "Traceback" not in err
 
 
 @pytest.mark.parametrize("args, needle", [
@@ -371,12 +381,11 @@ def test_csv_option_conflicts_exit_2(capsys, args, needle):
     assert err.count("\n") == 1 and needle in err
 
 
-def test_csv_help_documents_format_and_exit_codes():
-    proc = subprocess.run([sys.executable, "-m", "cuspidal", "classify", "--help"],
-                          capture_output=True, text=True, timeout=60)
-    assert proc.returncode == 0
+def test_csv_help_documents_format_and_exit_codes(capsys):
+    code, out, _ = run_main(["classify", "--help"], capsys)
+    assert code == 0
     for needle in ("--csv FILE", "a header line naming the columns", "4  --csv: some rows were bad"):
-        assert needle in proc.stdout
+        assert needle in out
 
 
 def test_a_closed_pipe_ends_quietly():
