@@ -59,12 +59,12 @@ def test_label_next_to_a_surface_is_exact():
     assert tuple(da.label_points([[0.2, 0.9, 0.25]])[0]) == exact
 
 
-def test_tiny_atlas_through_dask_resumes_and_matches_classify(tmp_path):
+def _tiny_atlas_resumes_and_matches_classify(tmp_path, **where):
     out = tmp_path / "atlas.parquet"
-    first = da.run(3, out=out, workers=1, chunk=10, progress=False, limit=1)
+    first = da.run(3, out=out, chunk=10, progress=False, limit=1, **where)
     assert first["chunks_run"] == 1 and not out.exists()
     assert len(list((tmp_path / "atlas.parquet.parts").glob("chunk_*.parquet"))) == 1
-    second = da.run(3, out=out, workers=1, chunk=10, progress=False)
+    second = da.run(3, out=out, chunk=10, progress=False, **where)
     assert second["chunks_skipped"] == 1 and second["chunks_run"] == 2
     atlas = da.read(out)
     assert np.array_equal(atlas["idx"], np.arange(27))
@@ -90,6 +90,22 @@ def test_tiny_atlas_through_dask_resumes_and_matches_classify(tmp_path):
     assert s["points"] == 27
     answered = s["status"].get("ok", 0) + s["status"].get("degenerate", 0)
     assert sum(v["points"] for v in s["classes"].values()) == answered
+
+
+def test_tiny_atlas_through_dask_resumes_and_matches_classify(tmp_path):
+    """The run, its resume and its rows, on a scheduler of this process (one
+    worker thread: no process to start). The LocalCluster of worker processes
+    that ``run`` makes itself is the slow test below."""
+    from dask.distributed import LocalCluster
+
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=False, dashboard_address=None) as cluster:
+        _tiny_atlas_resumes_and_matches_classify(tmp_path, scheduler=cluster.scheduler_address)
+
+
+@pytest.mark.slow
+def test_tiny_atlas_through_dask_local_cluster_of_processes(tmp_path):
+    """The same through ``run``'s own LocalCluster (one worker process, started twice)."""
+    _tiny_atlas_resumes_and_matches_classify(tmp_path, workers=1)
 
 
 def _fake_atlas(rows):
