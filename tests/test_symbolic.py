@@ -293,7 +293,31 @@ def test_symmetries_r3_numerically():
 
 def test_A_zero_is_a_simple_factor_of_the_sextic_discriminant():
     """Where two real roots of S meet besides disc_S: d4^2 = d3^2 + r2^2 (the
-    chapter on r3 uses it: with an offset those roots can become cusps)."""
+    chapter on r3 uses it: with an offset those roots can become cusps).
+
+    The discriminant by python-flint, in a context of this test's own (the CAD
+    uses another variable order and its own conversions); the same by sympy's
+    discriminant, about 30 s, is the slow test below."""
+    import flint
+
+    names = ("d3", "d4", "r2", "t")
+    ctx = flint.fmpz_mpoly_ctx.get(names, "lex")
+    gens = [getattr(S, n) for n in names]
+
+    def to_fmpz(expr):
+        poly = sp.Poly(sp.expand(expr), *gens, domain=sp.ZZ)
+        return ctx.from_dict({m: int(c) for m, c in poly.as_dict().items()})
+
+    disc = to_fmpz(symbolic_family.cusp_sextic().as_expr()).discriminant("t")
+    a0 = to_fmpz(S.d3**2 - S.d4**2 + S.r2**2)
+    q, r = divmod(disc, a0)
+    assert r == 0 and q != 0
+    assert divmod(q, a0)[1] != 0
+
+
+@pytest.mark.slow
+def test_A_zero_is_a_simple_factor_of_the_sextic_discriminant_by_sympy():
+    """The same through sympy's discriminant and division."""
     disc = sp.Poly(sp.discriminant(symbolic_family.cusp_sextic().as_expr(), S.t), S.d4)
     a0 = sp.Poly(S.d3**2 - S.d4**2 + S.r2**2, S.d4)
     q, r = sp.div(disc, a0)
