@@ -17,7 +17,9 @@ from cuspidal.classification.result import UnresolvedError
 
 from ._brute import mp_count_cusps
 
-#: Wall-clock bound of one call (the target is 0.5 s; the machine is shared).
+#: Bound on the CPU time of one call, the guard against a hang: CPU time of this
+#: process (``time.process_time``), which other processes' load does not inflate
+#: as it does wall-clock time (the typical call takes well under 0.5 s).
 TIME_BOUND = 5.0
 
 OUTSIDE = [
@@ -36,13 +38,13 @@ OUTSIDE = [
 @pytest.mark.parametrize("name,p", OUTSIDE)
 def test_outside_the_supported_range_one_clear_error(name, p):
     msg = f"{name} must be in the supported range"
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     for call in (lambda: classify(Manipulator(*p)), lambda: count_cusps(*p),
                  lambda: workspace_regions(Manipulator(*p)),
                  lambda: locate_cell(d3=p[0], d4=p[1], r2=p[2])):
         with pytest.raises(ValueError, match=msg):
             call()
-    assert time.perf_counter() - t0 < TIME_BOUND
+    assert time.process_time() - t0 < TIME_BOUND
 
 
 def test_count_cusps_names_the_index_of_the_entry_outside():
@@ -55,11 +57,11 @@ def test_count_cusps_names_the_index_of_the_entry_outside():
                                (0.8, SUPPORTED_MIN, 0.6), (0.8, 1.1, SUPPORTED_MAX)])
 def test_ends_of_the_supported_range_answer(p):
     """At the ends of the range: an answer whose cusp count is right, in bounded time."""
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     assert int(count_cusps(*p)) == mp_count_cusps(*p)
     c = classify(Manipulator(*p))
     assert c.n_cusps == mp_count_cusps(*p)
-    assert time.perf_counter() - t0 < TIME_BOUND
+    assert time.process_time() - t0 < TIME_BOUND
 
 
 @pytest.mark.parametrize("n", [30, pytest.param(120, marks=pytest.mark.slow)])
@@ -287,7 +289,7 @@ def scan(n_per_surface: int, seed: int = 2026, magnitudes: int = 0):
     failures = []
     for q in pts:
         fig["tried"] += 1
-        t0, c0 = time.perf_counter(), time.process_time()
+        t0 = c0 = time.process_time()
         try:
             c = classify(Manipulator(*q))
         except UnresolvedError as exc:
@@ -309,7 +311,7 @@ def scan(n_per_surface: int, seed: int = 2026, magnitudes: int = 0):
                 elif c.sides is not None and mp_count_cusps(*q) not in {x.n_cusps for x in c.sides}:
                     fig["wrong_cusps"] += 1  # the exact count is neither side's
                     failures.append((q, f"cusps {mp_count_cusps(*q)} on neither side"))
-        dt = time.perf_counter() - t0
+        dt = time.process_time() - t0
         fig["worst_cpu"] = max(fig["worst_cpu"], time.process_time() - c0)
         if dt > fig["worst_time"]:
             fig["worst_time"], fig["worst_point"] = dt, q
@@ -488,7 +490,7 @@ def offset_scan(draws) -> tuple[dict, list]:
     failures = []
     for kind, q in draws:
         fig["tried"] += 1
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         bad = None
         try:
             c = classify(Manipulator(*q[:3], r3=q[3]))
@@ -511,7 +513,7 @@ def offset_scan(draws) -> tuple[dict, list]:
             else:
                 fig["answered"] += 1
             bad = bad or _check_answer(c, c.sides)
-        fig["worst_time"] = max(fig["worst_time"], time.perf_counter() - t0)
+        fig["worst_time"] = max(fig["worst_time"], time.process_time() - t0)
         if bad:
             fig["wrong"] += 1
             failures.append((kind, q, bad))
