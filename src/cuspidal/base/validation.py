@@ -111,13 +111,9 @@ def validate_offset(name: str, value: object) -> float:
     ...
     ValueError: r3 must be a finite real number (a signed offset divided by d2; 0 is the paper's family); got nan
     """
-    allowed = f"{name} must be a finite real number (a signed offset divided by d2; 0 is the paper's family)"
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
-        raise ValueError(f"{allowed}; got {_describe(value)}")
-    v = float(value)
-    if not math.isfinite(v):
-        raise ValueError(f"{allowed}; got {v!r}")
-    return v + 0.0  # -0.0 -> 0.0
+    return _finite_real(
+        f"{name} must be a finite real number (a signed offset divided by d2; 0 is the paper's family)",
+        value)
 
 
 def _finite_real(allowed: str, value: object) -> float:
