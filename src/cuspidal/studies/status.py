@@ -144,7 +144,7 @@ def artefact_status(art: Artefact, root: Path | None = None) -> dict[str, str]:
     data = root / "data"
     nb = root / "book" / f"{art.chapter}.ipynb"
     row = {"artefact": art.label, "what": art.description,
-           "chapter": f"Chapter {int(art.chapter[:2])}, {art.chapter_title}",
+           "chapter": art.chapter_title,
            "notebook": f"book/{art.chapter}.ipynb"}
     if not nb.is_file():
         return {**row, "status": NOT_YET, "detail": "chapter not written yet"}
