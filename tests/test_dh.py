@@ -66,9 +66,11 @@ def test_the_general_path_agrees_with_the_closed_forms_of_both_families():
                         np.stack(np.broadcast_arrays(*quartic_m(m, R, z * z)), -1), rtol=1e-13, atol=1e-12)
 
 
-def test_fk_is_the_dh_product_and_the_jacobian_its_derivative():
+@pytest.mark.parametrize("n", [30, pytest.param(200, marks=pytest.mark.slow)])
+def test_fk_is_the_dh_product_and_the_jacobian_its_derivative(n):
+    """On n seeded random general 3R (30 in the quick suite, 200 in the slow one)."""
     rng = np.random.default_rng(RNG_SEED + 1)
-    for _ in range(30):
+    for _ in range(n):
         m = _random_general(rng)
         th = rng.uniform(-np.pi, np.pi, (20, 3))
         assert_allclose(m.fk(th), [_mdh_point(m, t) for t in th], atol=1e-13)
@@ -198,9 +200,11 @@ def test_n_ik_of_random_general_3r_against_newton_from_many_starts():
     assert tried > 80
 
 
-def test_ik_round_trip_and_the_quartic_root_of_random_general_3r():
+@pytest.mark.parametrize("n", [50, pytest.param(200, marks=pytest.mark.slow)])
+def test_ik_round_trip_and_the_quartic_root_of_random_general_3r(n):
+    """On n seeded random general 3R (50 in the quick suite, 200 in the slow one)."""
     rng = np.random.default_rng(RNG_SEED + 6)
-    for _ in range(50):
+    for _ in range(n):
         m = _random_general(rng)
         th = rng.uniform(-np.pi, np.pi, (8, 3))
         p = m.fk(th)
