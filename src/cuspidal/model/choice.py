@@ -1,6 +1,7 @@
 """The one place where the model of a manipulator is chosen.
 
-The library knows two models of the orthogonal 3R manipulator:
+The library knows three models of the 3R manipulator: two of the orthogonal
+family and the general 3R:
 
 * :attr:`Model.FAMILY`, the paper's family ``r3 = 0``: ``det J = d4 F1 F2``
   factorises (Section 2), the singular set is two ``F2`` curves and up to two
