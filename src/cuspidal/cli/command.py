@@ -4,11 +4,12 @@
   manipulator (``--r3``: the offset of the paper's future work, default 0);
 * ``cuspidal classify --csv FILE [--out FILE] [--quiet]``: classify a CSV file
   of designs, one output row per good input row (:mod:`cuspidal.cli.csv_classify`);
-* ``cuspidal data {cells,table4,sweep,atlas,split,offset,boxes,sample,homotopy,column,all} [--workers N]``: recompute
-  the files of ``data/`` (``make data`` runs ``cuspidal data all``; ``sample`` is
+* ``cuspidal data {cells,table4,sweep,atlas,split,offset,boxes,sample,homotopy,column,twists,all} [--workers N]``:
+  recompute the files of ``data/`` (``make data`` runs ``cuspidal data all``; ``sample`` is
   ``data/classify_sample.csv``, the reference of :func:`cuspidal.classify_many`;
   ``homotopy`` is ``data/offset_homotopy.csv``, read by chapter 10; ``column`` is
-  ``data/sweep_column.csv``, the explorer's d4 sweep, read by chapter 7).
+  ``data/sweep_column.csv``, the explorer's d4 sweep, read by chapter 7; ``twists`` is
+  ``data/twist_map.csv``, the cusp map over the twist angles, read by chapter 12).
 
 Every failure is one line on stderr, never a traceback: exit status 2 for bad
 arguments (with ``--csv``: also a missing, unreadable or empty file, or a bad
@@ -43,6 +44,7 @@ from cuspidal.studies import (
     examples,
     offset_atlas,
     offset_homotopy,
+    twist_map,
 )
 
 __all__ = ["DATA_TARGETS", "CELLS_COLUMNS", "JSON_SCHEMA", "EXIT_USAGE", "EXIT_COMPUTE", "EXIT_ROWS",
@@ -108,6 +110,7 @@ DATA_TARGETS = {
     "sample": lambda workers, progress: [classify_sample.write_classify_sample(workers=workers)],
     "homotopy": lambda workers, progress: [offset_homotopy.write_offset_homotopy(workers=workers)],
     "column": lambda workers, progress: [sweep.write_column()],
+    "twists": lambda workers, progress: [twist_map.write_twist_map(workers=workers)],
 }
 
 
