@@ -18,6 +18,7 @@ chapters:
   - file: book/08_your_manipulator
   - file: book/09_after_the_paper
   - file: book/10_relaxing_r3
+  - file: book/12_any_3r
   - file: book/11_explorer
   - file: book/how_to_cite
   - file: book/reproducing

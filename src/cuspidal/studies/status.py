@@ -107,6 +107,11 @@ ARTEFACTS: tuple[Artefact, ...] = (
              figure_prefixes=("fig-r3-cusps-r2", "fig-r3-cusps-d3", "fig-r3-types"),
              description=r"the family with the offset $r_3$: derivations, symmetries, cusp maps, "
                          "cells"),
+    # beyond the paper's family (issue 22)
+    Artefact("Beyond the family: any 3R", "12_any_3r", "Any 3R",
+             data_files=("twist_map.csv",), figure_prefixes=("fig-any3r-cusp-map",),
+             description=r"the twist symmetries, the cusp map over $(\alpha_2, \alpha_3)$, "
+                         "elbow arms"),
 )
 
 NOT_YET = "not yet reproduced"
