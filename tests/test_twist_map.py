@@ -1,4 +1,4 @@
-"""data/twist_map.csv (chapter 12's cusp map over the twist angles) against the code,
+"""data/twist_map.csv (the cusp map of the chapter Any 3R over the twist angles) against the code,
 and the twist symmetries that unfold its quarter to the whole square."""
 import math
 
@@ -60,7 +60,7 @@ def test_unfolded_map_against_direct_counts():
 
 @pytest.mark.parametrize("seed", [1, 2])
 def test_twist_symmetries(seed):
-    """The proposition of chapter 12 on seeded random designs: the reflections of the
+    """The proposition of the chapter Any 3R on seeded random designs: the reflections of the
     twists keep the cusp count and the IK count at every section point (mirrored in z
     for pi - alpha2); alpha3 -> alpha3 + pi is r3 + r4 -> -(r3 + r4)."""
     rng = np.random.default_rng(seed)

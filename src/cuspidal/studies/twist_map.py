@@ -1,6 +1,6 @@
 """The number of cusps over the twist angles ``(alpha2, alpha3)`` at fixed lengths (``data/twist_map.csv``).
 
-The map of chapter 12 ("Any 3R"): for each set of lengths of :data:`LENGTHS`
+The map of the chapter "Any 3R" (``book/12_any_3r``): for each set of lengths of :data:`LENGTHS`
 (lengths over ``d2``, ``r3 = r4 = 0``), the exact number of cusp points
 (:func:`~cuspidal.features.cusps.cusp_points`, the general model of
 :mod:`~cuspidal.features.general_cusps`) at the centres of an ``N x N`` grid
@@ -8,7 +8,7 @@ of the quarter ``0 < alpha2, alpha3 < pi/2``.  The quarter is a fundamental
 domain: the IK polynomial ``P(t; R, z)`` of ``(alpha2, alpha3)`` is that of
 ``(-alpha2, alpha3)``, of ``(alpha2, -alpha3)`` at ``-t``, of ``(pi -
 alpha2, alpha3)`` at ``-z`` and, when ``r3 + r4 = 0``, of ``(alpha2, pi -
-alpha3)`` at ``-t`` (derived in chapter 12; the tests check it on the
+alpha3)`` at ``-t`` (derived in that chapter; the tests check it on the
 counts), so :func:`unfold` gives the whole square ``[-pi, pi]^2`` from the
 quarter.  A point whose count the exact route cannot decide (a degenerate
 design) is written ``-1``.  ``make data`` writes the file (``cuspidal data
