@@ -60,8 +60,7 @@ TABLES = [
 #: it they raise ModelNotAvailable (checked below); every other pair is checked.
 MISSING = {
     Model.GENERAL: [singularities.MODELS, nodes.MODELS, aspects_mod.MODELS,
-                    float_pieces.MODELS, regions.MODELS, certify.MODELS,
-                    classify_mod.CLASSIFIERS],
+                    float_pieces.MODELS, regions.MODELS, classify_mod.CLASSIFIERS],
 }
 #: The models with every table: the checks below that need several tables run on them.
 COMPLETE = [k for k in Model if not MISSING.get(k)]

@@ -204,6 +204,13 @@ SAMPLE_HEIGHT_CAP = 1e3
 PATH_START_TOL = 1e-8
 #: An end of a lift is matched to an IK solution when within this (radians).
 SOLUTION_MATCH_TOL = 1e-6
+#: The rounding of the 15 coefficients of ``det J`` as a trigonometric
+#: polynomial (:mod:`cuspidal.motion.general_certify`), relative to the largest
+#: product of the Jacobian's column norms (Hadamard's bound of ``|det J|``): each
+#: coefficient is a mean of 15 determinants of 3 x 3 matrices, each rounded to
+#: a few ``eps`` (2.2e-16) of that product (LU with pivoting); 1e-12 leaves a
+#: margin of about 100.
+DET_COEFF_TOL = 1e-12
 #: A section point farther than this times ``1 + rho`` from a cusp is another
 #: point (not the cusp itself).
 SAME_POINT_TOL = 1e-9

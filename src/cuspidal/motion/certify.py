@@ -6,6 +6,13 @@ gradient (:func:`det_lipschitz_bound`) and Hessian (:func:`det_hessian_bound`)
 over the torus.  With them, :func:`segments_zero_free` *proves* that ``det J``
 has no zero on a joint segment, and :func:`certify_nonsingular` that it keeps
 one sign along a piecewise-linear path: a proof, not a sampling test.
+
+The bounds come from the model (:data:`MODELS`): the paper's family and the
+offset share the formulas of :mod:`cuspidal.motion.offset_certify`; a general
+3R takes those of :mod:`cuspidal.motion.general_certify`, written for every
+3R (``det J`` as a trigonometric polynomial of degree ``(1, 2)``), which
+:func:`segments_zero_free` and :func:`certify_nonsingular` can also be
+given explicitly (``bounds=``) for any manipulator.
 """
 from __future__ import annotations
 
@@ -18,6 +25,11 @@ from numpy.typing import ArrayLike
 from cuspidal.base.validation import real_array
 from cuspidal.model.choice import Model, ModelTable, model_of
 from cuspidal.model.kinematics import Manipulator, check_manipulator, det_jacobian
+from cuspidal.motion.general_certify import (
+    general_det_gradient,
+    general_hessian_bound,
+    general_lipschitz_bound,
+)
 from cuspidal.motion.offset_certify import (
     offset_det_gradient,
     offset_hessian_bound,
@@ -51,7 +63,8 @@ def det_jacobian_gradient(m: Manipulator, theta2: ArrayLike, theta3: ArrayLike) 
     theta2, theta3 : array_like
         Broadcastable joint angles (radians).
 
-    With ``r3 != 0``: :func:`cuspidal.motion.offset_certify.offset_det_gradient`.
+    With ``r3 != 0``: :func:`cuspidal.motion.offset_certify.offset_det_gradient`;
+    for a general 3R: :func:`cuspidal.motion.general_certify.general_det_gradient`.
     """
     check_manipulator(m)
     return MODELS[model_of(m)].gradient(m, theta2, theta3)
@@ -65,7 +78,8 @@ def det_lipschitz_bound(m: Manipulator) -> float:
     ``|d/dtheta2| <= d4 (d3 + d4) q`` and
     ``|d/dtheta3| <= d4 (d4 + d3 + d4) (1 + q)``.  So ``det J`` is
     ``L``-Lipschitz in ``(theta2, theta3)`` for the Euclidean norm.  With
-    ``r3 != 0``: :func:`cuspidal.motion.offset_certify.offset_lipschitz_bound`.
+    ``r3 != 0``: :func:`cuspidal.motion.offset_certify.offset_lipschitz_bound`;
+    for a general 3R: :func:`cuspidal.motion.general_certify.general_lipschitz_bound`.
     """
     check_manipulator(m)
     return MODELS[model_of(m)].lipschitz_bound(m)
@@ -79,13 +93,15 @@ def det_hessian_bound(m: Manipulator) -> float:
     bounded by ``1 + q`` (``q = sqrt(d3^2 + r2^2)``; those in ``theta2`` only
     by ``q``).  The Frobenius norm of the bounds of the three second
     derivatives bounds the operator norm.  With ``r3 != 0``:
-    :func:`cuspidal.motion.offset_certify.offset_hessian_bound`.
+    :func:`cuspidal.motion.offset_certify.offset_hessian_bound`; for a
+    general 3R: :func:`cuspidal.motion.general_certify.general_hessian_bound`.
     """
     check_manipulator(m)
     return MODELS[model_of(m)].hessian_bound(m)
 
 
-def segments_zero_free(m: Manipulator, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+def segments_zero_free(m: Manipulator, a: np.ndarray, b: np.ndarray, *,
+                       bounds: DetBounds | None = None) -> np.ndarray:
     """Whether ``det J`` provably has no zero on the segments ``[a_i, b_i]``.
 
     ``a``, ``b`` have shape ``(k, 2)`` (``theta2, theta3``).  A zero ``c`` at
@@ -102,13 +118,18 @@ def segments_zero_free(m: Manipulator, a: np.ndarray, b: np.ndarray) -> np.ndarr
     m : Manipulator
     a, b : ndarray, shape (k, 2)
         Ends ``(theta2, theta3)`` of the segments.
+    bounds : DetBounds, optional, keyword-only
+        The gradient and bounds to use; by default those of the model of
+        ``m`` (:data:`MODELS`).  Any entry is valid for any manipulator.
     """
+    check_manipulator(m)
+    bd = MODELS[model_of(m)] if bounds is None else bounds
     fa = det_jacobian(m, a[:, 0], a[:, 1])
     fb = det_jacobian(m, b[:, 0], b[:, 1])
     h = np.linalg.norm(b - a, axis=1)
-    L, H = det_lipschitz_bound(m), det_hessian_bound(m)
-    ga = np.linalg.norm(det_jacobian_gradient(m, a[:, 0], a[:, 1]), axis=1)
-    gb = np.linalg.norm(det_jacobian_gradient(m, b[:, 0], b[:, 1]), axis=1)
+    L, H = bd.lipschitz_bound(m), bd.hessian_bound(m)
+    ga = np.linalg.norm(bd.gradient(m, a[:, 0], a[:, 1]), axis=1)
+    gb = np.linalg.norm(bd.gradient(m, b[:, 0], b[:, 1]), axis=1)
     same = (np.sign(fa) == np.sign(fb)) & (fa != 0.0)
     glob = np.abs(fa) + np.abs(fb) > L * h
     loc_a = np.abs(fa) > ga * h + 0.5 * H * h * h
@@ -116,7 +137,8 @@ def segments_zero_free(m: Manipulator, a: np.ndarray, b: np.ndarray) -> np.ndarr
     return same & (glob | loc_a | loc_b)
 
 
-def certify_nonsingular(m: Manipulator, theta: ArrayLike) -> tuple[bool, int, float]:
+def certify_nonsingular(m: Manipulator, theta: ArrayLike, *,
+                        bounds: DetBounds | None = None) -> tuple[bool, int, float]:
     """Certify that ``det J`` keeps one sign on a piecewise-linear joint path.
 
     Parameters
@@ -125,6 +147,8 @@ def certify_nonsingular(m: Manipulator, theta: ArrayLike) -> tuple[bool, int, fl
     theta : array_like, shape (k, 3) or (k, 2)
         Unwrapped joint path; ``(theta2, theta3)`` are its last two columns.
         The path is the polyline through these configurations.
+    bounds : DetBounds, optional, keyword-only
+        As for :func:`segments_zero_free`.
 
     Returns
     -------
@@ -145,7 +169,7 @@ def certify_nonsingular(m: Manipulator, theta: ArrayLike) -> tuple[bool, int, fl
         raise ValueError(f"theta must have shape (k, 3) or (k, 2) with k >= 2; got {th.shape}")
     t23 = th[:, -2:]
     f = det_jacobian(m, t23[:, 0], t23[:, 1])
-    ok = bool(np.all(segments_zero_free(m, t23[:-1], t23[1:])))
+    ok = bool(np.all(segments_zero_free(m, t23[:-1], t23[1:], bounds=bounds)))
     return ok, int(np.sign(f[0])), float(np.min(np.abs(f)))
 
 
@@ -163,9 +187,13 @@ class DetBounds:
 #: The implementation of :class:`DetBounds` for each model of the library: the
 #: formulas with the offset (:mod:`cuspidal.motion.offset_certify`) are those of
 #: the paper's family at ``r3 = 0`` (``W_max = d3 + d4``; the family's own copy,
-#: removed, agreed to 5e-16 relative on 2,000 seeded manipulators).
+#: removed, agreed to 5e-16 relative on 2,000 seeded manipulators).  A general
+#: 3R takes the bounds of any 3R (:mod:`cuspidal.motion.general_certify`), which
+#: hold, and are tighter, for the other two models too (tests/test_general_certify).
 _WITH_R3 = DetBounds(offset_det_gradient, offset_lipschitz_bound, offset_hessian_bound)
+ANY_3R = DetBounds(general_det_gradient, general_lipschitz_bound, general_hessian_bound)
 MODELS: dict[Model, DetBounds] = ModelTable("the bounds of det J (certify)", {
     Model.FAMILY: _WITH_R3,
     Model.OFFSET: _WITH_R3,
+    Model.GENERAL: ANY_3R,
 })

@@ -137,10 +137,10 @@ class _Tracker:
         self.m, self.max_step, self.min_ratio = m, max_step, min_ratio
         self.max_depth, self.certify = max_depth, certify
         # the section points are taken at y = 0; theta0 may have any theta1: a
-        # rotation about the z axis changes theta1 only, by this offset
-        A0 = m.d3 + m.d4 * np.cos(t0[2])
-        u0 = 1.0 + A0 * np.cos(t0[1]) + m.r3 * np.sin(t0[1])  # the arm-plane x
-        self.offset = float(wrap(t0[0] + np.arctan2(m.r2 + m.d4 * np.sin(t0[2]), u0)))
+        # rotation about the z axis changes theta1 only, by the polar angle of
+        # fk(theta0) (fk = Rz(theta1) of the arm-plane point, for every model)
+        p0 = fk(m, t0)
+        self.offset = float(wrap(np.arctan2(p0[1], p0[0])))
         self.max, self.sep = 0.0, np.inf
 
     def solve(self, points: np.ndarray) -> np.ndarray:

@@ -36,6 +36,7 @@ from cuspidal.base.numerics import TWO_PI, wrap
 from cuspidal.base.tolerances import SAME_POINT_TOL, SOLUTION_MATCH_TOL
 from cuspidal.features.cusps import cusp_points
 from cuspidal.features.nodes import node_points
+from cuspidal.model.choice import ModelNotAvailable
 from cuspidal.model.ik import ik, n_ik
 from cuspidal.model.kinematics import Manipulator, check_manipulator, fk
 from cuspidal.motion.certify import (
@@ -58,7 +59,8 @@ def cusp_circle(m: Manipulator, cusp: tuple[float, float], radius: float, n: int
 
     The circle of centre ``cusp`` and radius ``radius`` is valid when no
     other cusp, node or image of an ``F1`` line lies within ``1.5 radius`` of
-    the centre, and the number of IK solutions along it (sampled at ``4 n``
+    the centre (the nodes and ``F1`` points where the model provides them: a
+    general 3R has only its cusps so far), and the number of IK solutions along it (sampled at ``4 n``
     points) takes two values that differ by 2 on two arcs only: it then
     crosses exactly two critical branches, those meeting at the cusp.
 
@@ -79,8 +81,7 @@ def cusp_circle(m: Manipulator, cusp: tuple[float, float], radius: float, n: int
         solutions; ``counts = (n_low, n_high)``.  None if the circle is not
         valid.
     """
-    others = [cusp_points(m).points, node_points(m).points, f1_points(m)]
-    others = np.concatenate([o.reshape(-1, 2) for o in others])
+    others = np.concatenate([o.reshape(-1, 2) for o in _features(m)])
     dist = np.hypot(others[:, 0] - cusp[0], others[:, 1] - cusp[1])
     if np.any((dist > SAME_POINT_TOL * (1.0 + abs(cusp[0]))) & (dist < 1.5 * radius)):
         return None
@@ -105,6 +106,22 @@ def cusp_circle(m: Manipulator, cusp: tuple[float, float], radius: float, n: int
     if not (hi[mid] and len(idx) == k):  # pragma: no cover - two arcs were checked above
         raise RuntimeError("the arc with more solutions could not be located")
     return float(phi[mid]), (int(vals[0]), int(vals[1]))
+
+
+def _features(m: Manipulator) -> list[np.ndarray]:
+    """The cusps, nodes and ``F1`` points of the section, those the model has.
+
+    They only steer the choice of the circle: a circle crossing another
+    branch is refused by the IK counts of :func:`cusp_circle`, and a posture
+    change is accepted on its certificate alone.
+    """
+    out = [cusp_points(m).points]
+    for feature in (lambda: node_points(m).points, lambda: f1_points(m)):
+        try:
+            out.append(feature())
+        except ModelNotAvailable:
+            pass
+    return out
 
 
 @dataclass(frozen=True)
