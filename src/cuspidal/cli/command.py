@@ -4,11 +4,13 @@
   manipulator (``--r3``: the offset of the paper's future work, default 0);
 * ``cuspidal classify --csv FILE [--out FILE] [--quiet]``: classify a CSV file
   of designs, one output row per good input row (:mod:`cuspidal.cli.csv_classify`);
-* ``cuspidal data {cells,table4,sweep,atlas,split,offset,boxes,sample,homotopy,column,all} [--workers N]``: recompute
-  the files of ``data/`` (``make data`` runs ``cuspidal data all``; ``sample`` is
+* ``cuspidal data {cells,table4,sweep,atlas,split,offset,boxes,sample,homotopy,column,cuspidality,all}
+  [--workers N]``: recompute the files of ``data/`` (``make data`` runs ``cuspidal data all``; ``sample`` is
   ``data/classify_sample.csv``, the reference of :func:`cuspidal.classify_many`;
   ``homotopy`` is ``data/offset_homotopy.csv``, read by chapter 10; ``column`` is
-  ``data/sweep_column.csv``, the explorer's d4 sweep, read by chapter 7).
+  ``data/sweep_column.csv``, the explorer's d4 sweep, read by chapter 7;
+  ``cuspidality`` is ``data/cuspidality_check.csv``, the theorem "cuspidal iff
+  a cusp" on random 3R, :mod:`cuspidal.studies.cuspidality_check`).
 
 Every failure is one line on stderr, never a traceback: exit status 2 for bad
 arguments (with ``--csv``: also a missing, unreadable or empty file, or a bad
@@ -40,6 +42,7 @@ from cuspidal.studies import (
     cellsweep,
     classify_sample,
     comparison,
+    cuspidality_check,
     examples,
     offset_atlas,
     offset_homotopy,
@@ -108,6 +111,8 @@ DATA_TARGETS = {
     "sample": lambda workers, progress: [classify_sample.write_classify_sample(workers=workers)],
     "homotopy": lambda workers, progress: [offset_homotopy.write_offset_homotopy(workers=workers)],
     "column": lambda workers, progress: [sweep.write_column()],
+    "cuspidality": lambda workers, progress: [
+        cuspidality_check.write_cuspidality_check(workers=workers)],
 }
 
 
