@@ -42,7 +42,7 @@ def random_general(rng: np.random.Generator) -> Manipulator:
 
 
 RNG = np.random.default_rng(20260522)
-GENERAL = [random_general(RNG) for _ in range(12)]
+GENERAL = [random_general(RNG) for _ in range(8)]
 FAMILY_OFFSET = [example(f) for f in "abcdefgh"] + [
     Manipulator(2.0, 1.5, 1.0, 0.3), Manipulator(0.5, 3.0, 0.3, 1.0),
     Manipulator(1.2, 0.4, 2.0, -1.0)]

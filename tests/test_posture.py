@@ -144,6 +144,21 @@ def test_posture_change_of_figure1(k):
     assert np.max(np.hypot(*(pc.loop - pc.loop[0]).T)) > pc.radius
 
 
+@pytest.mark.slow
+@pytest.mark.parametrize("m, k", [(Manipulator(2.0, 1.5, 1.0, alpha3=1.1), 2),
+                                  (Manipulator(0.7, 1.3, -0.4, 0.5, alpha2=1.1, alpha3=-0.6,
+                                               r4=0.2), 1)], ids=repr)
+def test_posture_change_of_a_general_3r(m, k):
+    # the loop around a cusp of a general 3R (bounds of cuspidal.motion.general_certify)
+    pc = posture_change_path(m, k)
+    assert_allclose(m.fk(pc.theta[0]), pc.point, atol=1e-9)
+    assert_allclose(m.fk(pc.theta[-1]), pc.point, atol=1e-9)
+    assert pc.start_index != pc.end_index and pc.certified
+    assert np.max(np.abs(wrap(pc.start - pc.end))) > 0.1
+    assert pc.max_loop_error < 1e-9
+    assert np.all(np.sign(_dense_det(m, pc.theta)) == pc.det_sign)
+
+
 def test_posture_change_in_region_with_more_solutions():
     pc = posture_change_path(FIG1, 2)
     assert len(pc.solutions) == 4  # paper: only in a region with four solutions
