@@ -168,3 +168,14 @@ def test_certificate_rejects_a_crossing(m):
         k = rng.normal(size=(5, 2)) * 1e-3
         inside = np.column_stack([np.zeros(5), np.array([T2[i], T3[i]]) + np.cumsum(k, 0)])
         assert certify.certify_nonsingular(m, inside, bounds=bounds)[0]
+
+
+def test_figure1_posture_change_is_certified_by_the_general_bounds():
+    # the loop around the cusp C3 of the paper's Figure 1, found and certified with
+    # the family's bounds (cuspidal.motion.posture), is certified by those of any 3R
+    from cuspidal.motion.posture import posture_change_path
+
+    m = Manipulator(2.0, 1.5, 1.0)
+    pc = posture_change_path(m, 2)
+    ok, sign, _ = certify.certify_nonsingular(m, pc.theta, bounds=certify.ANY_3R)
+    assert ok and sign == pc.det_sign
