@@ -94,3 +94,10 @@ def test_bad_input(kwargs, match):
         find_posture_change(Manipulator(2.0, 1.5, 1.0), **kwargs)
     with pytest.raises(TypeError):
         find_posture_change((2.0, 1.5, 1.0))
+
+
+def test_a_model_without_ik_raises_model_not_available():
+    from cuspidal.model.choice import ModelNotAvailable
+
+    with pytest.raises(ModelNotAvailable, match="sin"):
+        find_posture_change(Manipulator(1.0, 1.2, 0.3, 0.2, alpha2=0.0, alpha3=1.0))

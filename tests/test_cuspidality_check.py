@@ -73,3 +73,11 @@ def test_parallel_axes_rows(alpha3):
 def test_bad_input():
     with pytest.raises(ValueError, match="n must"):
         cc.sample_manipulators(0)
+
+
+def test_a_degenerate_design_is_a_row_without_a_verdict():
+    # axes 1 and 2 parallel (sin alpha2 = 0): no cusp count, no IK in this model
+    r = cc.check_row((0, Manipulator(1.0, 1.2, 0.3, 0.2, alpha2=0.0, alpha3=1.0)))
+    assert r["cusps"] is None and r["agree"] is None and r["note"].startswith("degenerate")
+    check = cc.CuspidalityCheck((r,))
+    assert check.summary().endswith("1 degenerate") and sum(check.counts().values()) == 0

@@ -122,13 +122,13 @@ def check_row(item: tuple[int, Manipulator], retry: bool = True) -> dict[str, ob
     idx, m = item
     row = {"idx": idx, "alpha2": m.alpha2, "alpha3": m.alpha3, "d3": m.d3, "d4": m.d4,
            "r2": m.r2, "r3": m.r3}
-    found = find_posture_change(m, **SEARCH).found
-    by = "search" if found else ""
     try:
         cusps = len(cusp_points(m))
-    except ModelNotAvailable as e:
-        return {**row, "cusps": None, "found": found, "found_by": by, "agree": None,
+        found = find_posture_change(m, **SEARCH).found
+    except ModelNotAvailable as e:  # e.g. sin alpha2 = 0: no count, no IK of this model
+        return {**row, "cusps": None, "found": False, "found_by": "", "agree": None,
                 "note": f"degenerate: {e}"}
+    by = "search" if found else ""
     if cusps > 0 and not found and retry:
         if find_posture_change(m, **RETRY).found:
             by = "larger search"
