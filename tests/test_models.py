@@ -157,7 +157,7 @@ def test_solutions_per_aspect_add_up_to_the_ik_count(m):
     assert per.shape[1] >= a.n_aspects_merged >= 1
 
 
-@pytest.mark.parametrize("m", CASES)
+@pytest.mark.parametrize("m", ALL_CASES)  # certify.MODELS has every model
 def test_det_j_gradient_and_bounds_against_finite_differences(m):
     rng = np.random.default_rng(3)
     t2, t3 = rng.uniform(-np.pi, np.pi, (2, 400))
