@@ -19,8 +19,9 @@ def stored():
 
 
 def test_file_has_every_manipulator_once(stored):
-    assert [r["idx"] for r in stored.rows] == list(range(cc.N_MANIPULATORS))
-    ms = cc.sample_manipulators()
+    assert [r["idx"] for r in stored.rows] == list(range(cc.N_MANIPULATORS + cc.N_PARALLEL))
+    ms = cc.sample_manipulators() + cc.sample_parallel()
+    assert [r["parallel"] for r in stored.rows] == [i >= cc.N_MANIPULATORS for i in range(len(ms))]
     for r, m in zip(stored.rows, ms):
         assert (r["alpha2"], r["alpha3"], r["d3"], r["d4"], r["r2"], r["r3"]) == (
             m.alpha2, m.alpha3, m.d3, m.d4, m.r2, m.r3)
@@ -28,8 +29,9 @@ def test_file_has_every_manipulator_once(stored):
 
 def test_seeded_rows_recomputed(stored):
     rng = np.random.default_rng(3)
-    ms = cc.sample_manipulators()
+    ms = cc.sample_manipulators() + cc.sample_parallel()
     idx = sorted(rng.choice(cc.N_MANIPULATORS, 4, replace=False).tolist())
+    idx += [cc.N_MANIPULATORS + int(rng.integers(cc.N_PARALLEL))]
     # the rows whose first search failed too, if any (their retry is longer: one)
     idx += [r["idx"] for r in stored.rows if not r["found"] and r["cusps"]][:1]
     for i in idx:
@@ -44,6 +46,15 @@ def test_every_disagreement_is_explained(stored):
     c = stored.counts()
     assert sum(c.values()) == sum(r["agree"] is not None for r in stored.rows)
     assert c[(False, True)] == 0  # no posture change without a cusp was found
+
+
+def test_parallel_axes_rows_of_the_file(stored):
+    # the known theorem: axes 2 and 3 parallel, no cusp and no posture change
+    par = stored.of(True)
+    assert len(par.rows) == cc.N_PARALLEL
+    assert all(r["cusps"] == 0 and not r["found"] and r["agree"] for r in par.rows)
+    assert "axes 2 and 3 parallel" in par.summary()
+    assert len(stored.of(False).rows) == cc.N_MANIPULATORS
 
 
 def test_summary_and_table(stored):

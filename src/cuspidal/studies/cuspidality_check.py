@@ -7,7 +7,9 @@ checks it on :data:`N_MANIPULATORS` seeded random general 3R
 (:func:`sample_manipulators`: ``default_rng(SEED)``; twists ``alpha2, alpha3``
 uniform in :data:`TWISTS`, ``d3, d4`` in :data:`LENGTHS`, ``r2, r3`` in
 :data:`OFFSETS`, ``r4 = 0`` since only ``r3 + r4`` enters the position) by two
-routes that know nothing of each other:
+routes that know nothing of each other, and the same on :data:`N_PARALLEL`
+manipulators with axes 2 and 3 parallel (:func:`sample_parallel`, ``alpha3 = 0``
+or ``pi``: the known theorem, no cusp and no posture change):
 
 * *has a cusp*: the exact cusp count of :func:`cuspidal.features.cusps.cusp_points`
   (:mod:`cuspidal.features.general_cusps`: one univariate polynomial, roots
@@ -38,20 +40,24 @@ import numpy as np
 from cuspidal.base import paths, tables
 from cuspidal.features.cusps import cusp_points
 from cuspidal.model.choice import ModelNotAvailable
+from cuspidal.model.dh import cos_sin
 from cuspidal.model.kinematics import Manipulator
 from cuspidal.motion.aspect_search import find_posture_change
 from cuspidal.motion.posture import posture_change_path
 
-__all__ = ["CHECK_FILE", "CHECK_COLUMNS", "SEED", "N_MANIPULATORS", "TWISTS", "LENGTHS",
-           "OFFSETS", "SEARCH", "RETRY", "sample_manipulators", "check_row", "check_rows",
+__all__ = ["CHECK_FILE", "CHECK_COLUMNS", "SEED", "N_MANIPULATORS", "N_PARALLEL", "TWISTS",
+           "LENGTHS", "OFFSETS", "SEARCH", "RETRY", "sample_manipulators", "sample_parallel",
+           "check_row", "check_rows",
            "CuspidalityCheck", "write_cuspidality_check", "read_cuspidality_check"]
 
 #: The file of ``data/``.
 CHECK_FILE = "cuspidality_check.csv"
 #: The seed of :func:`sample_manipulators`.
 SEED = 2022
-#: The number of manipulators of the file.
+#: The number of random manipulators of the file.
 N_MANIPULATORS = 200
+#: The number of manipulators with axes 2 and 3 parallel (:func:`sample_parallel`), after them.
+N_PARALLEL = 20
 #: ``alpha2, alpha3`` are uniform in this interval (radians).
 TWISTS = (-np.pi, np.pi)
 #: ``d3, d4`` (over ``d2``) are uniform in this interval.
@@ -62,8 +68,9 @@ OFFSETS = (-1.5, 1.5)
 SEARCH = {"n": 128, "points": 256, "seed": 0}
 #: The larger budget of the second search, where a cusp was found and no path.
 RETRY = {"n": 256, "points": 2048, "seed": 1, "max_pairs": 32}
-#: Columns of the file; ``idx`` is the index in :func:`sample_manipulators`.
-CHECK_COLUMNS = ("idx", "alpha2", "alpha3", "d3", "d4", "r2", "r3", "cusps", "found",
+#: Columns of the file; ``idx`` is the index in ``sample_manipulators() + sample_parallel()``;
+#: ``parallel`` whether axes 2 and 3 are parallel (``sin alpha3 = 0``).
+CHECK_COLUMNS = ("idx", "parallel", "alpha2", "alpha3", "d3", "d4", "r2", "r3", "cusps", "found",
                  "found_by", "agree", "note")
 
 
@@ -85,6 +92,20 @@ def sample_manipulators(n: int = N_MANIPULATORS, seed: int = SEED) -> list[Manip
     v = lo + (hi - lo) * u
     return [Manipulator(float(a[2]), float(a[3]), float(a[4]), float(a[5]), alpha2=float(a[0]),
                         alpha3=float(a[1])) for a in v]
+
+
+def sample_parallel(n: int = N_PARALLEL, seed: int = SEED + 1) -> list[Manipulator]:
+    """``n`` random 3R with axes 2 and 3 parallel: :func:`sample_manipulators` with
+    ``alpha3 = 0`` and ``pi`` in turn (elbow arms: the IK factors into two
+    quadratics, and no such manipulator is cuspidal).
+
+    Examples
+    --------
+    >>> [m.alpha3 for m in sample_parallel(3)] == [0.0, np.pi, 0.0]
+    True
+    """
+    return [Manipulator(m.d3, m.d4, m.r2, m.r3, alpha2=m.alpha2, alpha3=(0.0, np.pi)[i % 2])
+            for i, m in enumerate(sample_manipulators(n, seed))]
 
 
 def _loop_around_a_cusp(m: Manipulator, count: int) -> int:
@@ -120,8 +141,8 @@ def check_row(item: tuple[int, Manipulator], retry: bool = True) -> dict[str, ob
     [(4, 'search', True), (0, '', True)]
     """
     idx, m = item
-    row = {"idx": idx, "alpha2": m.alpha2, "alpha3": m.alpha3, "d3": m.d3, "d4": m.d4,
-           "r2": m.r2, "r3": m.r3}
+    row = {"idx": idx, "parallel": cos_sin(m.alpha3)[1] == 0.0, "alpha2": m.alpha2,
+           "alpha3": m.alpha3, "d3": m.d3, "d4": m.d4, "r2": m.r2, "r3": m.r3}
     try:
         cusps = len(cusp_points(m))
         found = find_posture_change(m, **SEARCH).found
@@ -143,10 +164,11 @@ def check_row(item: tuple[int, Manipulator], retry: bool = True) -> dict[str, ob
     return {**row, "cusps": cusps, "found": found, "found_by": by, "agree": agree, "note": note}
 
 
-def check_rows(n: int = N_MANIPULATORS, seed: int = SEED, workers: int = 2) -> list[dict]:
-    """:func:`check_row` of every manipulator of :func:`sample_manipulators` (an ordered map
-    over ``workers`` processes: the rows do not depend on ``workers``)."""
-    items = list(enumerate(sample_manipulators(n, seed)))
+def check_rows(workers: int = 2) -> list[dict]:
+    """:func:`check_row` of every manipulator of :func:`sample_manipulators` and
+    :func:`sample_parallel` (an ordered map over ``workers`` processes: the rows do
+    not depend on ``workers``)."""
+    items = list(enumerate(sample_manipulators() + sample_parallel()))
     if workers == 1:
         return [check_row(it) for it in items]
     ctx = mp.get_context("fork") if "fork" in mp.get_all_start_methods() else mp.get_context()
@@ -166,6 +188,10 @@ class CuspidalityCheck:
     """
 
     rows: tuple
+
+    def of(self, parallel: bool) -> CuspidalityCheck:
+        """The rows with axes 2 and 3 parallel (``True``) or not (``False``)."""
+        return CuspidalityCheck(tuple(r for r in self.rows if r["parallel"] == parallel))
 
     def counts(self) -> dict[tuple[bool, bool], int]:
         """``{(has a cusp, a posture change found by some route): count}`` over the
@@ -201,13 +227,16 @@ class CuspidalityCheck:
         decided = [r for r in self.rows if r["agree"] is not None]
         agree = sum(bool(r["agree"]) for r in decided)
         cusp = sum(r["cusps"] > 0 for r in decided)
+        what = "3R" if not any(r["parallel"] for r in self.rows) else (
+            "3R with axes 2 and 3 parallel" if all(r["parallel"] for r in self.rows) else
+            "3R (some with axes 2 and 3 parallel)")
         routes = ", ".join(f"{v} by the {k}" for k, v in sorted(self.routes().items()))
         reasons: dict[str, int] = {}
         for r in self.disagreements():
             reasons[r["note"]] = reasons.get(r["note"], 0) + 1
         tail = "; ".join(f"{v} {k}" for k, v in sorted(reasons.items()))
         degenerate = len(self.rows) - len(decided)
-        return (f"{agree} of {len(decided)} random 3R agree: {cusp} with a cusp, a "
+        return (f"{agree} of {len(decided)} random {what} agree: {cusp} with a cusp, a "
                 f"certified posture change found for {sum(self.routes().values())} "
                 f"({routes or 'none'})"
                 + (f"; disagreements: {tail}" if tail else "")
@@ -225,7 +254,8 @@ def read_cuspidality_check() -> CuspidalityCheck:
     yes = tables.FULL.true
 
     def typed(r: dict) -> dict:
-        out = {"idx": int(r["idx"]), **{k: float(r[k]) for k in CHECK_COLUMNS[1:7]}}
+        out = {"idx": int(r["idx"]), "parallel": r["parallel"] == yes,
+               **{k: float(r[k]) for k in CHECK_COLUMNS[2:8]}}
         out["cusps"] = int(r["cusps"]) if r["cusps"] else None
         out["found"] = r["found"] == yes
         out["found_by"] = r["found_by"]
