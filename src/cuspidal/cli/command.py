@@ -4,12 +4,14 @@
   manipulator (``--r3``: the offset of the paper's future work, default 0);
 * ``cuspidal classify --csv FILE [--out FILE] [--quiet]``: classify a CSV file
   of designs, one output row per good input row (:mod:`cuspidal.cli.csv_classify`);
-* ``cuspidal data {cells,table4,sweep,atlas,split,offset,boxes,sample,homotopy,column,twists,all} [--workers N]``:
+* ``cuspidal data {cells,table4,sweep,atlas,split,offset,boxes,sample,homotopy,column,twists,
+  cuspidality,all} [--workers N]``:
   recompute the files of ``data/`` (``make data`` runs ``cuspidal data all``; ``sample`` is
   ``data/classify_sample.csv``, the reference of :func:`cuspidal.classify_many`;
   ``homotopy`` is ``data/offset_homotopy.csv``, read by chapter 10; ``column`` is
   ``data/sweep_column.csv``, the explorer's d4 sweep, read by chapter 7; ``twists`` is
-  ``data/twist_map.csv``, the cusp map over the twist angles, read by chapter 12).
+  ``data/twist_map.csv``, the cusp map over the twist angles, read by chapter 12;
+  ``cuspidality`` is ``data/cuspidality_check.csv``, the Salunkhe et al. check).
 
 Every failure is one line on stderr, never a traceback: exit status 2 for bad
 arguments (with ``--csv``: also a missing, unreadable or empty file, or a bad
@@ -41,6 +43,7 @@ from cuspidal.studies import (
     cellsweep,
     classify_sample,
     comparison,
+    cuspidality_check,
     examples,
     offset_atlas,
     offset_homotopy,
@@ -111,6 +114,8 @@ DATA_TARGETS = {
     "homotopy": lambda workers, progress: [offset_homotopy.write_offset_homotopy(workers=workers)],
     "column": lambda workers, progress: [sweep.write_column()],
     "twists": lambda workers, progress: [twist_map.write_twist_map(workers=workers)],
+    "cuspidality": lambda workers, progress: [
+        cuspidality_check.write_cuspidality_check(workers=workers)],
 }
 
 
