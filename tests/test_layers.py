@@ -59,6 +59,38 @@ def _top(name: str) -> str:
     return name.split(".")[0]
 
 
+def _lazy_table(tree: ast.Module) -> tuple[dict[str, tuple[str, ...]], int] | None:
+    """The face's table ``_LAZY`` (module -> names, :mod:`cuspidal.base.lazy`)
+    and its line, or None."""
+    for node in tree.body:
+        target = node.target if isinstance(node, ast.AnnAssign) else (
+            node.targets[0] if isinstance(node, ast.Assign) and len(node.targets) == 1 else None)
+        if isinstance(target, ast.Name) and target.id == "_LAZY":
+            return ast.literal_eval(node.value), node.lineno
+    return None
+
+
+def _lazy_imports(name: str, path: Path, tree: ast.Module) -> list[tuple[str, int]]:
+    """The modules of a face's lazy table, read as imports at the top of the
+    face: ``{".locate": ("locate_cell",)}`` in ``cad/__init__`` is ``from
+    .locate import locate_cell`` deferred to first use, so the layer and circle
+    checks hold for it as for an import."""
+    found = _lazy_table(tree)
+    if found is None:
+        return []
+    table, line = found
+    package = name.split(".") if path.name == "__init__.py" else name.split(".")[:-1]
+    out = []
+    for module in table:
+        level = len(module) - len(module.lstrip("."))
+        if level:
+            base = package[: len(package) - level + 1]
+            out.append((".".join([*base, module.lstrip(".")]), line))
+        else:
+            out.append((module.removeprefix("cuspidal").lstrip("."), line))
+    return out
+
+
 def _imports(name: str, path: Path) -> list[tuple[str, int, bool]]:
     """``(imported cuspidal module, line, at module level)`` for one file."""
     tree = ast.parse(path.read_text(encoding="utf-8"))
@@ -67,7 +99,7 @@ def _imports(name: str, path: Path) -> list[tuple[str, int, bool]]:
     for node in tree.body:  # imports under ``if TYPE_CHECKING:`` count as module level
         if isinstance(node, ast.If):
             top_level.update(id(n) for n in node.body)
-    found = []
+    found = [(target, line, True) for target, line in _lazy_imports(name, path, tree)]
     for node in ast.walk(tree):
         targets: list[str] = []
         if isinstance(node, ast.ImportFrom):
@@ -197,3 +229,71 @@ def test_no_import_of_the_package_facade(name):
         if facade_names:
             bad.append(f"line {node.lineno}: takes {sorted(facade_names)} from the package facade")
     assert not bad, "\n".join(bad)
+
+
+#: The package faces that hold a lazy table: the package itself and :data:`FACADES`.
+LAZY_FACES = {"", *FACADES}
+
+
+def _face_path(face: str) -> Path:
+    return PKG.joinpath(*face.split("."), "__init__.py") if face else PKG / "__init__.py"
+
+
+def test_lazy_getattr_only_in_faces():
+    """A module ``__getattr__`` (PEP 562) that imports hides imports from this
+    test: only the faces may have one, the one that
+    :func:`cuspidal.base.lazy.attach` makes from their table ``_LAZY`` (read
+    above as imports)."""
+    bad = []
+    for name, path in [*MODULES.items(), ("", PKG / "__init__.py")]:
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        defines = [  # a __getattr__ of the module's own values (studies.examples) hides no import
+            n for n in tree.body
+            if isinstance(n, ast.FunctionDef) and n.name == "__getattr__"
+            and any(isinstance(m, (ast.Import, ast.ImportFrom))
+                    or (isinstance(m, ast.Call) and getattr(m.func, "attr", getattr(m.func, "id", None))
+                        in ("import_module", "__import__"))
+                    for m in ast.walk(n))
+        ]
+        assigns = [
+            n for n in tree.body
+            if isinstance(n, ast.Assign)
+            and any(isinstance(e, ast.Name) and e.id == "__getattr__"
+                    for t in n.targets for e in (t.elts if isinstance(t, ast.Tuple) else [t]))
+        ]
+        if defines:
+            bad.append(f"{name or 'cuspidal'}: a __getattr__ that imports (use cuspidal.base.lazy.attach)")
+        if assigns and (name not in LAZY_FACES or _lazy_table(tree) is None):
+            bad.append(f"{name or 'cuspidal'}: a lazy __getattr__ outside a face's _LAZY table")
+        for n in assigns:
+            call = n.value
+            ok = (isinstance(call, ast.Call) and getattr(call.func, "id", None) == "attach"
+                  and [getattr(a, "id", None) for a in call.args] == ["__name__", "_LAZY"])
+            if not ok:
+                bad.append(f"{name or 'cuspidal'} line {n.lineno}: __getattr__ not attach(__name__, _LAZY)")
+    assert not bad, "\n".join(bad)
+
+
+@pytest.mark.parametrize("face", sorted(LAZY_FACES))
+def test_lazy_table_is_the_public_face(face):
+    """The table of a face is its ``__all__`` (every public name, nothing
+    else), every name is defined by the module it names, and no name is also a
+    submodule of the face (importing the submodule would hide the name)."""
+    import importlib
+
+    path = _face_path(face)
+    found = _lazy_table(ast.parse(path.read_text(encoding="utf-8")))
+    assert found is not None, f"{face or 'cuspidal'}/__init__.py has no _LAZY table"
+    table, _ = found
+    names = [n for names in table.values() for n in names]
+    package = "cuspidal" + (f".{face}" if face else "")
+    mod = importlib.import_module(package)
+    public = set(mod.__all__) | ({"__version__"} if not face else set())
+    assert sorted(names) == sorted(public), f"{package}: _LAZY and __all__ differ"
+    submodules = {p.stem for p in path.parent.glob("*.py")} | {
+        p.parent.name for p in path.parent.glob("*/__init__.py")}
+    assert not set(names) & submodules, f"{package}: a lazy name is also a submodule"
+    for module, defined in table.items():
+        source = importlib.import_module(module, package)
+        for n in defined:
+            assert getattr(mod, n) is getattr(source, n), f"{package}.{n} is not {module}.{n}"

@@ -6,32 +6,38 @@ curves, aspects, genericity, homotopy classes, cusps, nodes, regions of the
 workspace with their numbers of IK solutions, and one :func:`classify`.
 """
 
-from cuspidal.classification.batch import classify_many
-from cuspidal.classification.classify import classify
-from cuspidal.classification.result import Classification, UnresolvedError
-from cuspidal.features.aspects import Aspects, aspects
-from cuspidal.features.cusps import count_cusps, cusp_points
-from cuspidal.features.nodes import node_points
-from cuspidal.features.sextic import CuspPoints
-from cuspidal.model.ik import ik, n_ik
-from cuspidal.model.kinematics import (
-    Manipulator,
-    det_jacobian,
-    fk,
-    jacobian,
-    quartic_coefficients,
-)
-from cuspidal.singular.singularities import (
-    critical_curves,
-    f1_points,
-    is_generic,
-    non_smooth_points,
-    singular_curves,
-)
-from cuspidal.singular.torus_curves import SingularCurve, homotopy_class
-from cuspidal.workspace.regions import Regions, workspace_regions
+from cuspidal.base.lazy import attach
 
-__version__: str = __import__("importlib.metadata").metadata.version("cuspidal")  # pyproject.toml
+#: module -> the names this face re-exports from it, imported on first use
+#: (:mod:`cuspidal.base.lazy`; ``tests/test_layers.py`` reads it as imports)
+_LAZY: dict[str, tuple[str, ...]] = {
+    "cuspidal.base.version": ("__version__",),
+    "cuspidal.classification.batch": ("classify_many",),
+    "cuspidal.classification.classify": ("classify",),
+    "cuspidal.classification.result": ("Classification", "UnresolvedError"),
+    "cuspidal.features.aspects": ("Aspects", "aspects"),
+    "cuspidal.features.cusps": ("count_cusps", "cusp_points"),
+    "cuspidal.features.nodes": ("node_points",),
+    "cuspidal.features.sextic": ("CuspPoints",),
+    "cuspidal.model.ik": ("ik", "n_ik"),
+    "cuspidal.model.kinematics": (
+        "Manipulator",
+        "det_jacobian",
+        "fk",
+        "jacobian",
+        "quartic_coefficients",
+    ),
+    "cuspidal.singular.singularities": (
+        "critical_curves",
+        "f1_points",
+        "is_generic",
+        "non_smooth_points",
+        "singular_curves",
+    ),
+    "cuspidal.singular.torus_curves": ("SingularCurve", "homotopy_class"),
+    "cuspidal.workspace.regions": ("Regions", "workspace_regions"),
+}
+__getattr__, __dir__ = attach(__name__, _LAZY)
 
 __all__ = [
     "Aspects",

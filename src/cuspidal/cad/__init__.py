@@ -49,23 +49,30 @@
 """
 from __future__ import annotations
 
-from .decomposition import (
-    CAD,
-    PAPER_NAMES,
-    Cell,
-    CriticalValue,
-    cad,
-    cells,
-    d4_sections,
-    other_surfaces,
-    r2_sections,
-    separating_surfaces,
-)
-from .locate import OnBoundaryError, locate_cell
-from .locate_many import BOUNDARY_LABEL, locate_cells
-from .projection import Factor, elimination
-from .refine import PROPERTY_SURFACES, RefinedCell, cut_cells, refined_cells, split_cells
-from .roots import Root, simplest_between
+from cuspidal.base.lazy import attach
+
+#: module -> the names this face re-exports from it, imported on first use
+#: (:mod:`cuspidal.base.lazy`; ``tests/test_layers.py`` reads it as imports)
+_LAZY: dict[str, tuple[str, ...]] = {
+    ".decomposition": (
+        "CAD",
+        "PAPER_NAMES",
+        "Cell",
+        "CriticalValue",
+        "cad",
+        "cells",
+        "d4_sections",
+        "other_surfaces",
+        "r2_sections",
+        "separating_surfaces",
+    ),
+    ".locate": ("OnBoundaryError", "locate_cell"),
+    ".locate_many": ("BOUNDARY_LABEL", "locate_cells"),
+    ".projection": ("Factor", "elimination"),
+    ".refine": ("PROPERTY_SURFACES", "RefinedCell", "cut_cells", "refined_cells", "split_cells"),
+    ".roots": ("Root", "simplest_between"),
+}
+__getattr__, __dir__ = attach(__name__, _LAZY)
 
 __all__ = [
     "BOUNDARY_LABEL",

@@ -53,21 +53,28 @@ time) are named below with their reason.
 """
 from __future__ import annotations
 
-from .closed_forms import (
-    SURFACE_NAMES,
-    TOPOLOGY_LABELS,
-    cusp_count,
-    has_void,
-    is_cuspidal,
-    n_nodes,
-    quaternary_bound,
-    surfaces,
-    topology_code,
-    workspace_topology,
-)
-from .derivation import derive
-from .design import SINGULAR_RATIO, DesignCriteria, design_criteria, n_real_roots_quartic
-from .domains import REP_WIDTH, Domain, topology_domains
+from cuspidal.base.lazy import attach
+
+#: module -> the names this face re-exports from it, imported on first use
+#: (:mod:`cuspidal.base.lazy`; ``tests/test_layers.py`` reads it as imports)
+_LAZY: dict[str, tuple[str, ...]] = {
+    ".closed_forms": (
+        "SURFACE_NAMES",
+        "TOPOLOGY_LABELS",
+        "cusp_count",
+        "has_void",
+        "is_cuspidal",
+        "n_nodes",
+        "quaternary_bound",
+        "surfaces",
+        "topology_code",
+        "workspace_topology",
+    ),
+    ".derivation": ("derive",),
+    ".design": ("SINGULAR_RATIO", "DesignCriteria", "design_criteria", "n_real_roots_quartic"),
+    ".domains": ("REP_WIDTH", "Domain", "topology_domains"),
+}
+__getattr__, __dir__ = attach(__name__, _LAZY)
 
 __all__ = [
     "SURFACE_NAMES",

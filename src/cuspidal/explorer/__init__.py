@@ -30,24 +30,48 @@ Run ``python -m cuspidal.explorer`` (``make explorer``) to regenerate them.
 """
 from __future__ import annotations
 
-from .command import main
-from .data import JS_GLOBAL, out_dir, read_data, write_data
-from .key import SHORT, change_words, event_table, page_key, write_key
-from .polylines import (
-    QUANTUM,
-    SIMPLIFY_JOINT,
-    SIMPLIFY_SECTION,
-    decode_polyline,
-    encode_polyline,
-    round4,
-    simplify,
-    wrap_angle,
-)
-from .record import point_record
-from .slices import D4_MAX, N_D4, N_R2, R2_MAX, SLICE_D3, map_curves, slice_points, write_slices
-from .sweep import SWEEP_D3, SWEEP_R2, in_cad, named_roots, sweep_events, sweep_state, sweep_values
-from .sweep_video import write_sweep
-from .view3d import space3d, write_space3d
+from cuspidal.base.lazy import attach
+
+#: module -> the names this face re-exports from it, imported on first use
+#: (:mod:`cuspidal.base.lazy`; ``tests/test_layers.py`` reads it as imports)
+_LAZY: dict[str, tuple[str, ...]] = {
+    ".command": ("main",),
+    ".data": ("JS_GLOBAL", "out_dir", "read_data", "write_data"),
+    ".key": ("SHORT", "change_words", "event_table", "page_key", "write_key"),
+    ".polylines": (
+        "QUANTUM",
+        "SIMPLIFY_JOINT",
+        "SIMPLIFY_SECTION",
+        "decode_polyline",
+        "encode_polyline",
+        "round4",
+        "simplify",
+        "wrap_angle",
+    ),
+    ".record": ("point_record",),
+    ".slices": (
+        "D4_MAX",
+        "N_D4",
+        "N_R2",
+        "R2_MAX",
+        "SLICE_D3",
+        "map_curves",
+        "slice_points",
+        "write_slices",
+    ),
+    ".sweep": (
+        "SWEEP_D3",
+        "SWEEP_R2",
+        "in_cad",
+        "named_roots",
+        "sweep_events",
+        "sweep_state",
+        "sweep_values",
+    ),
+    ".sweep_video": ("write_sweep",),
+    ".view3d": ("space3d", "write_space3d"),
+}
+__getattr__, __dir__ = attach(__name__, _LAZY)
 
 __all__ = [
     "SLICE_D3",

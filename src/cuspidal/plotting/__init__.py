@@ -10,42 +10,49 @@ figure's smallest text as the book's column shows it.  Every public name is impo
 """
 from __future__ import annotations
 
-from .joint import aspect_grid, plot_joint_space
-from .legibility import MIN_TEXT_PX, TextRecord, displayed_text_px, text_record
-from .robot import DEFAULT_POSE, link_frames, plot_architecture
-from .section import (
-    INSET_CANDIDATES,
-    auto_inset,
-    param_text,
-    plot_manipulator,
-    plot_section,
-    region_extent,
-)
-from .style import (
-    ASPECT_LABEL_GID,
-    ASPECT_PALETTE,
-    BOOK_STYLE,
-    CLASS_COLOURS,
-    COLUMN_WIDTH,
-    CROSSING_STYLE,
-    CUSP_COLOURS,
-    CUSP_STYLE,
-    F1_COLOUR,
-    F1_POINT_STYLE,
-    F2_COLOURS,
-    IK_COLOURS,
-    MIN_FONT_PT,
-    NODE_STYLE,
-    REGION_LABEL_GID,
-    SURFACE_COLOURS,
-    count_cmap,
-    count_patches,
-    fix_layout,
-    grid_legend,
-    panel_grid,
-    save_figure,
-    use_book_style,
-)
+from cuspidal.base.lazy import attach
+
+#: module -> the names this face re-exports from it, imported on first use
+#: (:mod:`cuspidal.base.lazy`; ``tests/test_layers.py`` reads it as imports)
+_LAZY: dict[str, tuple[str, ...]] = {
+    ".joint": ("aspect_grid", "plot_joint_space"),
+    ".legibility": ("MIN_TEXT_PX", "TextRecord", "displayed_text_px", "text_record"),
+    ".robot": ("DEFAULT_POSE", "link_frames", "plot_architecture"),
+    ".section": (
+        "INSET_CANDIDATES",
+        "auto_inset",
+        "param_text",
+        "plot_manipulator",
+        "plot_section",
+        "region_extent",
+    ),
+    ".style": (
+        "ASPECT_LABEL_GID",
+        "ASPECT_PALETTE",
+        "BOOK_STYLE",
+        "CLASS_COLOURS",
+        "COLUMN_WIDTH",
+        "CROSSING_STYLE",
+        "CUSP_COLOURS",
+        "CUSP_STYLE",
+        "F1_COLOUR",
+        "F1_POINT_STYLE",
+        "F2_COLOURS",
+        "IK_COLOURS",
+        "MIN_FONT_PT",
+        "NODE_STYLE",
+        "REGION_LABEL_GID",
+        "SURFACE_COLOURS",
+        "count_cmap",
+        "count_patches",
+        "fix_layout",
+        "grid_legend",
+        "panel_grid",
+        "save_figure",
+        "use_book_style",
+    ),
+}
+__getattr__, __dir__ = attach(__name__, _LAZY)
 
 __all__ = [
     "COLUMN_WIDTH",

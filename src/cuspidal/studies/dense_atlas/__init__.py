@@ -47,12 +47,19 @@ Command line::
 """
 from __future__ import annotations
 
-from .command import main
-from .dask_run import default_output, read, run
-from .grid import BOX, CHUNK, Grid
-from .labels import label_points, load_surfaces, positive_real_roots
-from .rows import COLUMNS, classify_rows, grid_task, single_process_rate
-from .summary import PROPERTIES, family, summarise, write_downsampled, write_summary
+from cuspidal.base.lazy import attach
+
+#: module -> the names this face re-exports from it, imported on first use
+#: (:mod:`cuspidal.base.lazy`; ``tests/test_layers.py`` reads it as imports)
+_LAZY: dict[str, tuple[str, ...]] = {
+    ".command": ("main",),
+    ".dask_run": ("default_output", "read", "run"),
+    ".grid": ("BOX", "CHUNK", "Grid"),
+    ".labels": ("label_points", "load_surfaces", "positive_real_roots"),
+    ".rows": ("COLUMNS", "classify_rows", "grid_task", "single_process_rate"),
+    ".summary": ("PROPERTIES", "family", "summarise", "write_downsampled", "write_summary"),
+}
+__getattr__, __dir__ = attach(__name__, _LAZY)
 
 __all__ = [
     "BOX",
