@@ -1,3 +1,5 @@
+import functools
+
 import numpy as np
 import pytest
 from scipy import ndimage
@@ -200,6 +202,13 @@ def test_exactly_on_a_tangency_surface_the_touching_point_is_one_crossing(name, 
     assert a.n_aspects_merged in {s.n_aspects_merged for s in sides}
 
 
+@functools.cache
+def _steep_reference_components(d3: float, d4: float) -> int:
+    """The sign-grid components of the reference ``(d3, d4, 0.1)`` below, once
+    for the three ``r2`` (a 1200 x 1200 grid)."""
+    return grid_components(Manipulator(d3, d4, 0.1), n=1200, hole=0.02)
+
+
 @pytest.mark.parametrize("r2", [1e-5, 2.192201932751283e-05, 1e-4])
 def test_steep_f2_curves_at_small_r2(r2):
     """At small r2 an F2 curve turns by pi within ~r2 of cos theta2 = -1/d3 (slope
@@ -214,5 +223,5 @@ def test_steep_f2_curves_at_small_r2(r2):
         if s.role in surfaces.DEGENERACY_ROLES:
             assert s.exact_sign(d3, d4, r2) == s.exact_sign(d3, d4, 0.1)
     a = aspects(Manipulator(d3, d4, r2))
-    assert a.n_aspects == grid_components(ref, n=1200, hole=0.02) == aspects(ref).n_aspects
+    assert a.n_aspects == _steep_reference_components(d3, d4) == aspects(ref).n_aspects
     assert a.n_aspects_merged == aspects(ref).n_aspects_merged

@@ -94,16 +94,26 @@ def _section_counter():
     return count
 
 
+def _bisect_jump(count, lo: float, hi: float) -> float:
+    """The d3 in ``(lo, hi)`` where ``count`` changes (one change), to ~1e-11."""
+    below = count(lo)
+    assert count(hi) != below, (lo, hi)
+    for _ in range(30):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if count(mid) == below else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
 def test_zone_boundaries_by_independent_routes():
     """The zone boundaries d3 = 1/2, 1, sqrt(3/2), 3/2, by routes other than the exact isolation.
 
     d3 = 1/2 and d3 = 1 by hand: on A_zero (d4^2 = d3^2 + r2^2) the tangency
     (d4^2 - d3^2)(1 - d3)^2 - r2^2 d3^2 is r2^2 (1 - 2 d3), zero at d3 = 1/2
     for every r2; its coefficient of d4^2, (1 - d3)^2, vanishes at d3 = 1.
-    All four: a floating-point sweep of the number of r2-sections (numpy
-    roots) changes exactly there in (0, 3), and nowhere else (so the three
-    other critical values are spurious), with the paper's numbers of
-    r2-cells per zone.
+    All four: the number of r2-sections (mpmath roots, :func:`_section_counter`)
+    changes across each, where bisection from a bracket of width 0.02 finds
+    it, with the paper's numbers of r2-cells per zone inside the zones.  That
+    it changes nowhere else in (0, 3) is the slow test below.
     """
     tangency = (D4**2 - D3**2) * (1 - D3) ** 2 - R2**2 * D3**2
     on_a_zero = sp.factor(sp.expand(tangency.subs(D4**2, D3**2 + R2**2)))
@@ -111,17 +121,26 @@ def test_zone_boundaries_by_independent_routes():
     assert sp.factor(sp.Poly(sp.expand(tangency), D4).coeff_monomial(D4**2)) == (D3 - 1) ** 2
 
     count = _section_counter()
-    grid = np.arange(0.01, 3.0, 0.02)
-    counts = np.array([count(x) for x in grid])
-    jumps = []
-    for a, b in zip(np.flatnonzero(np.diff(counts)), np.flatnonzero(np.diff(counts)) + 1):
-        lo, hi = grid[a], grid[b]
-        for _ in range(32):
-            mid = 0.5 * (lo + hi)
-            lo, hi = (mid, hi) if count(mid) == counts[a] else (lo, mid)
-        jumps.append(0.5 * (lo + hi))
+    # brackets of width 0.0205: no bisection point is exactly a boundary (d3 = 1 is
+    # degenerate for the root finder)
+    brackets = [(0.49, 0.5105), (0.99, 1.0105), (1.21, 1.2305), (1.49, 1.5105)]
+    jumps = [_bisect_jump(count, lo, hi) for lo, hi in brackets]
     assert_allclose(jumps, [0.5, 1.0, math.sqrt(1.5), 1.5], atol=1e-9)
     assert_allclose([z.value for z in cad.cad().zones], jumps, atol=1e-9)
+    inside = [0.25, 0.75, 1.1, 1.35, 2.0]  # one d3 in each zone
+    assert [count(x) + 1 for x in inside] == _paper()["cad"]["r2_cells_per_zone"]
+
+
+@pytest.mark.slow
+def test_zone_boundaries_are_the_only_changes_of_the_section_count():
+    """The number of r2-sections changes at the four zone boundaries and nowhere
+    else on a grid of (0, 3) of step 0.02 (so the three other critical values
+    are spurious), with the paper's numbers of r2-cells per zone."""
+    count = _section_counter()
+    grid = np.arange(0.01, 3.0, 0.02)
+    counts = np.array([count(x) for x in grid])
+    jumps = [_bisect_jump(count, grid[a], grid[a + 1]) for a in np.flatnonzero(np.diff(counts))]
+    assert_allclose(jumps, [0.5, 1.0, math.sqrt(1.5), 1.5], atol=1e-9)
     assert [int(n) + 1 for n in np.unique(counts)[::-1]] == _paper()["cad"]["r2_cells_per_zone"]
     assert sum(cv.spurious for cv in cad.cad().critical_values) == len(cad.cad().critical_values) - len(jumps)
 

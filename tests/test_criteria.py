@@ -87,7 +87,9 @@ def _quartic_funcs():
     return [sp.lambdify((S.d3, S.d4, S.r2, S.R, S.Z), co[k], "numpy") for k in "abcde"]
 
 
-@pytest.mark.parametrize("d3,r2", [(1 / 3, 1 / 4), (1.2, 1 / 9), (2.0, 1.0), (0.7, 0.3)])
+# two points in the quick suite (d3 < 1 and d3 > 1), two more in the slow one
+@pytest.mark.parametrize("d3,r2", [pytest.param(1 / 3, 1 / 4, marks=pytest.mark.slow), (1.2, 1 / 9),
+                                   pytest.param(2.0, 1.0, marks=pytest.mark.slow), (0.7, 0.3)])
 def test_quadruple_root_on_the_quaternary_surface(d3, r2):
     """On d4 = quaternary_bound the sextic has a double root whose point is a
     quadruple root of the quartic (the claim of Wenger, Chablat, Baili 2005).
@@ -128,8 +130,9 @@ def test_quadruple_root_on_the_quaternary_surface(d3, r2):
     assert spread < 1e-12
 
 
-def test_nodes_against_node_points():
-    d3, d4, r2 = _sample(20_000, 4)
+@pytest.mark.parametrize("n", [4_000, pytest.param(20_000, marks=pytest.mark.slow)])
+def test_nodes_against_node_points(n):
+    d3, d4, r2 = _sample(n, 4)
     ours = criteria.n_nodes(d3, d4, r2)
     ref = np.array([len(node_points(Manipulator(*p))) for p in zip(d3, d4, r2)])
     bad = ours != ref

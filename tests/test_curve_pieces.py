@@ -116,7 +116,8 @@ def test_precise_node_levels_are_the_nodes():
             assert min(abs(z - v) for v in lv) < 1e-9 * max(1.0, z)
 
 
-def test_certified_cusp_count_against_mpmath_next_to_disc_s():
+@pytest.mark.parametrize("n_points", [5, pytest.param(12, marks=pytest.mark.slow)])
+def test_certified_cusp_count_against_mpmath_next_to_disc_s(n_points):
     """Within rounding of disc_S (two cusps merge) the certified count is the
     80-digit mpmath count, where the float Sturm count may not be."""
     from cuspidal.singular import surfaces
@@ -128,7 +129,7 @@ def test_certified_cusp_count_against_mpmath_next_to_disc_s():
     rng = np.random.default_rng(3)
     grid = np.geomspace(1e-3, 10.0, 60)
     done = 0
-    while done < 12:
+    while done < n_points:
         d3, r2 = 10.0 ** rng.uniform(-2, 0.6, 2)
         signs = [s.exact_sign(d3, g, r2) for g in grid]
         ks = [k for k in range(59) if signs[k] * signs[k + 1] < 0]

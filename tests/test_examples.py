@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import functools
+from unittest import mock
+
 import numpy as np
 import pytest
 from numpy.testing import assert_allclose
@@ -173,10 +176,13 @@ def test_rounding_boxes_csv_one_box_recomputed():
     stored = examples.read_rounding_boxes()
     assert sorted(stored) == [p.label for p in printed_points()]
     fig = str(np.random.default_rng(2003).choice(sorted(stored)))
-    text = tables.csv_text(examples.rounding_box_rows([fig]), examples.ROUNDING_BOX_COLUMNS).splitlines()
+    # the exact search (seconds) once: rounding_box_rows calls the same, cached, function
+    with mock.patch.object(examples, "rounding_box_cells", functools.cache(examples.rounding_box_cells)):
+        text = tables.csv_text(examples.rounding_box_rows([fig]), examples.ROUNDING_BOX_COLUMNS).splitlines()
+        assert stored[fig] == examples.rounding_box_cells(fig)
+        assert examples.rounding_box_cells.cache_info().misses == 1
     assert text[0] == _stored_box_lines()[0]
     assert text[1:] == [ln for ln in _stored_box_lines()[1:] if ln.startswith(f"{fig},")]
-    assert stored[fig] == examples.rounding_box_cells(fig)
 
 
 def test_rounding_boxes_csv_witnesses_located():

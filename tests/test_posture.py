@@ -229,7 +229,7 @@ def test_aspect_index_needs_generic():
 def test_solutions_per_aspect(m, most):
     rng = np.random.default_rng(4)
     pts = m.fk(rng.uniform(-np.pi, np.pi, (300, 3)))
-    per = np.array([solutions_per_aspect(m, p) for p in pts])
+    per = solutions_per_aspect(m, pts)  # the batch is the point-by-point call (test below)
     assert per.max() == most
     assert_allclose(per.sum(axis=1), [len(ik(m, p)) for p in pts])
 

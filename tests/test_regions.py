@@ -147,7 +147,9 @@ def test_offset_zero_takes_the_old_path():
             assert np.array_equal(r.levels, ref.levels)
 
 
-@pytest.mark.parametrize("key", ["fig1", "d", "e", "h"])
+# e and h in the quick suite; fig1 and d (the slowest meshes) in the slow one
+@pytest.mark.parametrize("key", [pytest.param("fig1", marks=pytest.mark.slow),
+                                 pytest.param("d", marks=pytest.mark.slow), "e", "h"])
 def test_offset_counts_above_r3_are_the_paper_counts_shifted(key):
     """For |z| >= |r3| the IK of (d3, d4, r2, r3) at (rho, z) is that of r3 = 0 at
     (rho, sqrt(z^2 - r3^2)) (the quartic depends on r3 through L + r3^2 only).
