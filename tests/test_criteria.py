@@ -52,10 +52,10 @@ def test_is_cuspidal_condition():
     assert np.array_equal(criteria.is_cuspidal(d3, d4, r2), expect)
 
 
-def test_quaternary_bound_against_discriminant_of_quartic():
+@pytest.mark.parametrize("n", [1500, pytest.param(4000, marks=pytest.mark.slow)])
+def test_quaternary_bound_against_discriminant_of_quartic(n):
     """A binary manipulator (by the formula) never has a point with 4 real roots;
     a quaternary one far from the bound has one on a joint grid."""
-    n = 4000
     d3, d4, r2 = _sample(n, 3)
     funcs = _quartic_funcs()
     quat = d4 > criteria.quaternary_bound(d3, r2)

@@ -16,9 +16,7 @@ lengths = st.floats(0.05, 3.0)
 angles = st.floats(-math.pi, math.pi)
 
 
-@settings(max_examples=300, deadline=None, derandomize=True)
-@given(lengths, lengths, lengths, angles, angles, angles)
-def test_ik_round_trip(d3, d4, r2, t1, t2, t3):
+def _round_trip(d3, d4, r2, t1, t2, t3):
     m = Manipulator(d3, d4, r2)
     th = np.array([t1, t2, t3])
     p = m.fk(th)
@@ -29,6 +27,19 @@ def test_ik_round_trip(d3, d4, r2, t1, t2, t3):
     # the configuration we started from is among the solutions
     d = np.abs((sols - th + np.pi) % (2 * np.pi) - np.pi).max(axis=1)
     assert d.min() < 1e-5 or abs(m.det_jacobian(t2, t3)) < 1e-6
+
+
+@settings(max_examples=100, deadline=None, derandomize=True)
+@given(lengths, lengths, lengths, angles, angles, angles)
+def test_ik_round_trip(d3, d4, r2, t1, t2, t3):
+    _round_trip(d3, d4, r2, t1, t2, t3)
+
+
+@pytest.mark.slow
+@settings(max_examples=300, deadline=None, derandomize=True)
+@given(lengths, lengths, lengths, angles, angles, angles)
+def test_ik_round_trip_more_examples(d3, d4, r2, t1, t2, t3):
+    _round_trip(d3, d4, r2, t1, t2, t3)
 
 
 def test_ik_special_points():
@@ -153,9 +164,7 @@ def _mdh_fk(m, th):
     return (T @ np.array([m.d4, 0.0, 0.0, 1.0]))[:3]
 
 
-@settings(max_examples=300, deadline=None, derandomize=True)
-@given(lengths, lengths, lengths, offsets, angles, angles, angles)
-def test_ik_round_trip_with_r3(d3, d4, r2, r3, t1, t2, t3):
+def _round_trip_with_r3(d3, d4, r2, r3, t1, t2, t3):
     m = Manipulator(d3, d4, r2, r3=r3)
     th = np.array([t1, t2, t3])
     p = _mdh_fk(m, th)
@@ -168,6 +177,19 @@ def test_ik_round_trip_with_r3(d3, d4, r2, r3, t1, t2, t3):
     # one solution per theta3: the lift of theta2 is unique when r3 != 0
     th2, _, _ = lift_theta2(m, t3, float(p @ p), p[2])
     assert abs(np.angle(np.exp(1j * (th2 - t2)))) < 1e-8
+
+
+@settings(max_examples=100, deadline=None, derandomize=True)
+@given(lengths, lengths, lengths, offsets, angles, angles, angles)
+def test_ik_round_trip_with_r3(d3, d4, r2, r3, t1, t2, t3):
+    _round_trip_with_r3(d3, d4, r2, r3, t1, t2, t3)
+
+
+@pytest.mark.slow
+@settings(max_examples=300, deadline=None, derandomize=True)
+@given(lengths, lengths, lengths, offsets, angles, angles, angles)
+def test_ik_round_trip_with_r3_more_examples(d3, d4, r2, r3, t1, t2, t3):
+    _round_trip_with_r3(d3, d4, r2, r3, t1, t2, t3)
 
 
 def test_n_ik_with_r3_matches_the_number_of_ik_solutions():

@@ -108,13 +108,27 @@ def _abs_poly(name: str, x: tuple) -> float:
                      for m, c in p.terms()))
 
 
-@given(d3=st.floats(0.05, 3.0), d4=st.floats(0.05, 3.0), r2=st.floats(0.05, 3.0))
-@settings(max_examples=60, deadline=None)
-def test_analytic_gradient_matches_central_differences(d3, d4, r2):
+def _gradient_matches_central_differences(d3, d4, r2):
     for s in CATALOGUE:
         g = s.gradient(d3, d4, r2)
         fd = _central_difference(s.name, (d3, d4, r2))
         assert_allclose(g, fd, rtol=0, atol=1e-13 * _abs_poly(s.name, (d3, d4, r2)), err_msg=s.name)
+
+
+_LENGTH = st.floats(0.05, 3.0)
+
+
+@given(d3=_LENGTH, d4=_LENGTH, r2=_LENGTH)
+@settings(max_examples=20, deadline=None)
+def test_analytic_gradient_matches_central_differences(d3, d4, r2):
+    _gradient_matches_central_differences(d3, d4, r2)
+
+
+@pytest.mark.slow
+@given(d3=_LENGTH, d4=_LENGTH, r2=_LENGTH)
+@settings(max_examples=60, deadline=None)
+def test_analytic_gradient_matches_central_differences_more_points(d3, d4, r2):
+    _gradient_matches_central_differences(d3, d4, r2)
 
 
 def test_distances_take_the_public_order():
