@@ -17,20 +17,20 @@ def _comparison():
 def test_errata_numbers_and_refs():
     assert report.erratum_number(next(iter(report.ERRATA))) == 1
     assert report.erratum_ref("table4-cells") == \
-        f"{{ref}}`E{list(report.ERRATA).index('table4-cells') + 1} <erratum-table4-cells>`"
+        f"{{ref}}`Erratum {list(report.ERRATA).index('table4-cells') + 1} <erratum-table4-cells>`"
     with pytest.raises(ValueError, match="slug"):
         report.erratum_number("no-such-slug")
 
 
 def test_errata_are_the_sections_of_the_conclusions():
-    """The numbers E<n> that the tables print are those of the headings of the
+    """The numbers "Erratum <n>" that the tables print are those of the headings of the
     errata list in the chapter on the conclusions, in order, with their titles."""
     import json
     import re
 
     nb = json.loads((paths.book_dir() / "06_conclusions.ipynb").read_text())
     text = "\n".join("".join(c["source"]) for c in nb["cells"] if c["cell_type"] == "markdown")
-    found = re.findall(r"^\(erratum-([a-z0-9-]+)\)=\n### E(\d+)\. (.+)$", text, re.M)
+    found = re.findall(r"^\(erratum-([a-z0-9-]+)\)=\n### Erratum (\d+)\. (.+)$", text, re.M)
     assert [(s, int(n), t) for s, n, t in found] == \
         [(s, report.erratum_number(s), t) for s, t in report.ERRATA.items()]
 

@@ -3,7 +3,7 @@
 Every function returns MyST Markdown for :class:`IPython.display.Markdown`
 (a table, or the list of the differences of Tables 1-3), rendered by the book
 as HTML and in the PDF; a difference with the paper is in bold and followed by a reference
-``E<n>`` to its item of the errata list (:data:`ERRATA`, the sections
+``Erratum <n>`` to its item of the errata list (:data:`ERRATA`, the sections
 ``(erratum-<slug>)=`` of the chapter on the conclusions).  The values come
 from :mod:`cuspidal.studies.comparison` and :mod:`cuspidal.studies.examples`; nothing here
 computes a property.
@@ -45,8 +45,8 @@ def erratum_number(slug: str) -> int:
 
 
 def erratum_ref(slug: str) -> str:
-    """A MyST reference ``E<n>`` to the erratum ``slug``."""
-    return f"{{ref}}`E{erratum_number(slug)} <erratum-{slug}>`"
+    """A MyST reference ``Erratum <n>`` to the erratum ``slug``."""
+    return f"{{ref}}`Erratum {erratum_number(slug)} <erratum-{slug}>`"
 
 
 def _escape(v: object) -> str:
@@ -106,7 +106,7 @@ def named_table(name: str, caption: str, table: str) -> str:
 
 
 def cell_text(printed: object, computed: object, slug: str | None = None) -> str:
-    """``printed`` alone when it equals ``computed``; else ``printed → **computed** E<n>``."""
+    """``printed`` alone when it equals ``computed``; else ``printed → **computed** Erratum <n>``."""
     p, c = str(printed), str(computed)
     if p == c:
         return p
@@ -172,7 +172,7 @@ def _slug_of(row: Mapping) -> str | None:
 def differences_markdown(comparison_rows: Sequence[Mapping],
                          cells: Iterable[tuple[int, int, int]] | None = None) -> str:
     """The differences of ``cells`` (all cells if None) with the paper, one list item per
-    erratum and property: ``E<n>: (i,j,k), ...: <property> printed <v>, computed **<w>**``.
+    erratum and property: ``Erratum <n>: (i,j,k), ...: <property> printed <v>, computed **<w>**``.
 
     ``comparison_rows``: :func:`cuspidal.studies.comparison.compare_with_paper`.  The
     differences due to the paper's merged count of aspects (erratum
