@@ -107,7 +107,7 @@ def test_no_build_time_dates_in_the_config(repo_root):
     ("fig-12b-x", "Figure 12(b)"),
     ("tbl-4-examples", "Table 4"),
     ("fig-atlas-r2-cusps", None),
-    ("fig-ch4-slices", None),
+    ("fig-analysis-slices", None),
     ("fig-intro-examples", None),
 ])
 def test_paper_element_from_the_label(name, expected):
