@@ -24,16 +24,16 @@ __all__ = [
 #: ``n`` (1-based) is the section labelled ``erratum-<slug>``.
 ERRATA: dict[str, str] = {
     "eq3-misprints": "Equation (3): two misprinted coefficients",
-    "disc-s-term": "The second surface of Section 3 lacks a term",
+    "disc-s-term": "The second surface of the paper's Section 3 lacks a term",
     "cad-polynomials": "The CAD needs polynomials the paper does not print",
     "homogeneity": "Cells that are not homogeneous",
     "binary-quaternary": "Binary cells, and Table 4 (b), are quaternary",
     "aspects-127": "Cell (1,2,7) has 4 aspects, not 2",
     "four-cusps": "Four cusps, not two, in the top cells of zones 3–5",
     "aspect-convention": "The aspects of non-generic manipulators are merged counts",
-    "claims": "Three claims of the abstract and Sections 4 and 6 fail",
+    "claims": "Three claims of the paper's abstract and Sections 4 and 6 fail",
     "table4-cells": "Table 4: points (b), (d), (e) lie in neighbouring cells",
-    "table4-c-boundary": "Table 4 (c) lies on a boundary",
+    "table4-c-boundary": "Table 4 (c) lies on the boundary of the non-generic domain",
 }
 
 
