@@ -37,7 +37,7 @@ UNRESOLVED = "unresolved"
 #: The words of the properties of the sweep's states (the fields of
 #: :func:`cuspidal.explorer.sweep.sweep_state`), as the notation table of the book says them.
 SHORT = {"n_cusps": "cusps", "n_nodes": "nodes", "n_ik_max": "IK solutions", "n_regions": "regions",
-         "generic": "generic", "n_aspects": "aspects"}
+         "generic": "generic", "n_aspects": "strict aspects"}
 
 
 def zone_html(name: str) -> str:
