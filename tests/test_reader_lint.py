@@ -31,7 +31,14 @@ The rules, each a test below:
 5. ``test_no_raw_python_values_in_outputs``: a visible output shows results as
    HTML tables, typeset mathematics or figures, never as plain text (a print
    or a repr: booleans, lists, dicts). Exempt pages: ``RAW_OUTPUT_ALLOWED_ON``.
-   In visible HTML tables, no cell holds a Python repr.
+   In visible HTML tables, no cell holds a Python repr, and in every table of
+   the page, folded or not, no cell holds a Python boolean (``True``/``False``:
+   the book writes yes/no).
+
+Rule 1 also reads the text of download links (a file is offered by what it
+holds, "the table of the cells", not by its file name), and rule 2 knows some
+words of the library's implementation (vectorised, the plotting library, the
+book's tests, "1,000 ok").
 
 A violation that is known and not yet mended goes in ``KNOWN`` with its
 reason; a ``KNOWN`` entry that no longer occurs fails too (the list stays
@@ -96,6 +103,11 @@ DEVELOPER_WORDS = (
     "benchmarks?",
     r"make (?:book|test|test-slow|data|notebooks|bench|pdf|browser|venv)",
     "CI",
+    "vectori[sz]ed",  # how the library computes, not what
+    r"plotly(?:\.js)?",
+    r"(?:the )?book['’]s tests",  # Sphinx prints the apostrophe curly
+    "the tests",  # the library's tests are the appendix's business
+    r"\d[\d,]* ok",  # a status count of a run ("1,000,000 ok")
 )
 
 #: Known violations, not mended yet: (rule, page) -> (reason, the offending texts).
@@ -202,8 +214,17 @@ def reader_lines(art: Tag) -> list[str]:
 # --- the rules ----------------------------------------------------------------
 
 
+def download_texts(art: Tag) -> list[str]:
+    """The texts of the download links of reader text (the figures' "PDF", "SVG" ...)."""
+    return [
+        a.get_text() for a in art.select("a.download")
+        if a.find_parent("pre") is None and not _folded(a)
+    ]
+
+
 def code_name_violations(art: Tag, allowed: str | None = None) -> list[str]:
-    """Inline code literals, and names of code in the reader text of `art`.
+    """Inline code literals, and names of code in the reader text of `art`
+    (download links included: a file name there is a code name too).
 
     `allowed`: a regular expression of the names a page may show.
     """
@@ -211,6 +232,8 @@ def code_name_violations(art: Tag, allowed: str | None = None) -> list[str]:
     for line in reader_lines(art):
         for rx in (_SNAKE, _DOTTED, _FILE, _CALL):
             found += [m.group(0) for m in rx.finditer(line)]
+    for text in download_texts(art):
+        found += ["download " + m.group(0) for m in _FILE.finditer(text)]
     if allowed:
         found = [f for f in found if not re.fullmatch(allowed, f.strip("`"))]
     return found
@@ -256,9 +279,19 @@ _REPR = re.compile(
 )
 
 
+_BOOL = re.compile(r"(?<![\w-])(?:True|False)(?![\w-])")
+
+
 def raw_output_violations(art: Tag, plain_allowed: bool) -> list[str]:
-    """Plain-text outputs (prints, reprs, errors) and Python reprs in tables."""
+    """Plain-text outputs (prints, reprs, errors) and Python reprs in tables;
+    Python booleans in any table of the page, folded ones too."""
     found = []
+    if not plain_allowed:
+        for cell in art.select("table td, table th"):
+            if cell.find_parent("pre") is None:
+                text = _TEX.sub("", cell.get_text(" ", strip=True))
+                if _BOOL.search(text):
+                    found.append("boolean in a table: " + text[:100])
     for out in visible_outputs(art):
         if {"stream", "text_plain", "error", "traceback"} & set(out.get("class") or []):
             if not plain_allowed:
