@@ -20,6 +20,7 @@ directory.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib.util
 import json
 import os
@@ -66,16 +67,29 @@ def _fmt(v: float) -> str:
     return f"{v * 1e3:9.2f} ms" if v < 1.0 else f"{v:9.3f} s "
 
 
-def compare(base: str, rounds: int) -> list[str]:
-    """The lines of the comparison (``base`` a git revision)."""
+@contextlib.contextmanager
+def base_tree(base: str):
+    """``(path, short sha)`` of a temporary ``git worktree`` of ``base`` (removed at the end)."""
     sha = subprocess.run(["git", "rev-parse", "--short", base], cwd=ROOT, capture_output=True,
                          text=True, check=True).stdout.strip()
     tmp = Path(tempfile.mkdtemp(prefix="cuspidal-bench-"))
     wt = tmp / "base"
-    lines = []
     try:
         subprocess.run(["git", "worktree", "add", "--detach", "--quiet", str(wt), sha], cwd=ROOT,
                        check=True, capture_output=True)
+        yield wt, sha
+    finally:
+        removed = subprocess.run(["git", "worktree", "remove", "--force", str(wt)], cwd=ROOT,
+                                 capture_output=True, check=False).returncode == 0
+        shutil.rmtree(tmp, ignore_errors=True)
+        if not removed:  # the checkout failed half-way: forget its record
+            subprocess.run(["git", "worktree", "prune"], cwd=ROOT, capture_output=True, check=False)
+
+
+def compare(base: str, rounds: int) -> list[str]:
+    """The lines of the comparison (``base`` a git revision)."""
+    lines = []
+    with base_tree(base) as (wt, sha):
         for module in bench_modules():
             runs: dict[str, list[dict]] = {"base": [], "current": []}
             for _ in range(rounds):  # alternately, so a drift of the machine hits both
@@ -90,12 +104,6 @@ def compare(base: str, rounds: int) -> list[str]:
                                  f"ratio {cur / old:5.2f}")
                 else:
                     lines.append(f"{name:44s} base       new     current {_fmt(cur)}")
-    finally:
-        removed = subprocess.run(["git", "worktree", "remove", "--force", str(wt)], cwd=ROOT,
-                                 capture_output=True, check=False).returncode == 0
-        shutil.rmtree(tmp, ignore_errors=True)
-        if not removed:  # the checkout failed half-way: forget its record
-            subprocess.run(["git", "worktree", "prune"], cwd=ROOT, capture_output=True, check=False)
     return [f"current tree against {base} ({sha}), medians of {rounds} alternating rounds:"] + lines
 
 
