@@ -157,29 +157,36 @@ def sturm_chain(c: np.ndarray) -> tuple[list[np.ndarray], np.ndarray]:
 
 
 def _chain_values(chain: list[np.ndarray], x: np.ndarray) -> np.ndarray:
-    """Values of every member of a chain at ``x`` (sign at ``+-inf``).
+    """Values of every member of a chain at ``x`` (sign at ``+-inf``), shape ``x.shape + (len(chain),)``.
 
+    ``chain`` as :func:`sturm_chain` gives it (members of shape ``(k, n + 1 - i)``);
     ``x`` has one point per row, shape ``(k,)``, or several, shape ``(k, j)``.
+    The members are evaluated together by Horner's rule on their coefficients
+    padded with leading zeros to one length (the padding adds ``0 x + 0 = 0``
+    and then ``0 + c = c``: the values of each member's own Horner sum, up to
+    the sign of a zero, which no sign count sees).
     """
-    vals = []
-    for p in chain:
-        deg = p.shape[-1] - 1
-        if x.ndim == p.ndim:  # several points per row: the coefficients broadcast over them
-            p = p[..., None, :]
-        if np.all(np.isfinite(x)):
-            v = p[..., 0]
-            for k in range(1, deg + 1):
-                v = v * x + p[..., k]
-        else:
-            fin = np.isfinite(x)
-            xx = np.where(fin, x, 0.0)
-            v = p[..., 0]
-            for k in range(1, deg + 1):
-                v = v * xx + p[..., k]
-            inf_sign = p[..., 0] * np.where(x < 0, (-1.0) ** deg, 1.0)
-            v = np.where(fin, v, inf_sign)
-        vals.append(v)
-    return np.stack(vals, axis=-1)
+    n, members = chain[0].shape[-1], len(chain)
+    # the rows on the last axis (long inner loops): coefficient, member, (point,) row
+    pad = np.zeros((n, members, len(x)))
+    for i, p in enumerate(chain):
+        pad[i:, i] = p.T
+    xt = x.T[None]  # member, (point,) row
+    if x.ndim == 2:  # several points per row: the coefficients broadcast over them
+        pad = pad[:, :, None]
+    fin = np.isfinite(xt)
+    xx = xt if np.all(fin) else np.where(fin, xt, 0.0)
+    v = pad[0]
+    for k in range(1, n):
+        v = v * xx + pad[k]
+    if xx is not xt:
+        lead = np.stack([p[:, 0] for p in chain])  # each member's leading coefficient
+        if x.ndim == 2:
+            lead = lead[:, None]
+        deg_sign = (-1.0) ** np.arange(n - 1, n - 1 - members, -1)
+        deg_sign = deg_sign.reshape((members,) + (1,) * (x.ndim))
+        v = np.where(fin, v, lead * np.where(xt < 0, deg_sign, 1.0))
+    return v.transpose(tuple(range(v.ndim - 1, 0, -1)) + (0,))
 
 
 def sign_variations(chain: list[np.ndarray], x: ArrayLike) -> np.ndarray:
@@ -199,15 +206,13 @@ def sign_variations(chain: list[np.ndarray], x: ArrayLike) -> np.ndarray:
         real roots in ``(a, b]`` is ``V(a) - V(b)``.
     """
     s = np.sign(_chain_values(chain, np.asarray(x)))
-    # zeros are skipped in Sturm's count: carry the previous sign forward
-    out = np.zeros(s.shape[:-1], dtype=int)
-    prev = s[..., 0]
-    for k in range(1, s.shape[-1]):
-        cur = s[..., k]
-        change = (cur != 0) & (prev != 0) & (cur != prev)
-        out += change
-        prev = np.where(cur != 0, cur, prev)
-    return out
+    if np.all(s != 0):
+        return np.sum(s[..., 1:] != s[..., :-1], axis=-1)
+    # zeros are skipped in Sturm's count: each sign against the last non-zero one before it
+    nz = s != 0
+    last = np.maximum.accumulate(np.where(nz, np.arange(s.shape[-1]), 0), axis=-1)
+    prev = np.take_along_axis(s, last, axis=-1)[..., :-1]
+    return np.sum(nz[..., 1:] & (prev != 0) & (s[..., 1:] != prev), axis=-1)
 
 
 class UnionFind:

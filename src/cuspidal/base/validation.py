@@ -228,6 +228,8 @@ def positive_array(name: str, value: object) -> np.ndarray:
     one) and the value itself.
     """
     what = "finite real numbers > 0 (lengths divided by d2)"
+    if type(value) is float and 0.0 < value < math.inf:  # the common case, without numpy's calls
+        return np.asarray(value)
     arr = _real_kind(name, value, what)
     bad = ~np.isfinite(arr) | ~(arr > 0.0)
     if np.any(bad):
@@ -270,6 +272,8 @@ def check_supported(name: str, value: object) -> None:
     ...     print(str(exc)[:49])
     d4 must be in the supported range [1e-05, 100000]
     """
+    if type(value) is float and SUPPORTED_MIN <= value <= SUPPORTED_MAX:  # the common case
+        return
     arr = np.asarray(value, dtype=float)
     bad = (arr < SUPPORTED_MIN) | (arr > SUPPORTED_MAX)
     if not np.any(bad):

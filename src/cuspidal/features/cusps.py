@@ -251,8 +251,9 @@ def _cusp_points_r0(m: Manipulator) -> CuspPoints:
     """:func:`cusp_points` for ``r3 = 0``."""
     t, th3, c2, A, B, ok = _cusp_candidates(m.d3, m.d4, m.r2)
     thetas = []
+    sextic = cusp_sextic(m.d3, m.d4, m.r2)
     for ti in t[ok]:
-        ti = _polish_sextic(m, ti)
+        ti = _polish_sextic(sextic, ti)
         th3i = 2.0 * np.arctan(ti)
         s3, c3 = np.sin(th3i), np.cos(th3i)
         c2i = -s3 / (m.d3 * s3 - m.r2 * c3)

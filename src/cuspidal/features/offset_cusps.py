@@ -90,8 +90,9 @@ def _cusp_points_r3(m: Manipulator) -> CuspPoints:
     t, th3, g, phi, ok = _cusp_candidates_r3(m.d3, m.d4, m.r2, m.r3)
     thetas = []
     d3, d4, r2, r3 = (np.array([v]) for v in m.params4)
+    sextic = cusp_sextic(m.d3, m.d4, m.r2)
     for ti in t[ok]:
-        ti = _polish_sextic(m, ti)
+        ti = _polish_sextic(sextic, ti)
         th3i = 2.0 * np.arctan(ti)
         _, _, _, phi_i, g_i = _offset_singular_data(d3, d4, r2, r3, np.array([th3i]))
         psi = float(np.arccos(np.clip(g_i.item(), -1.0, 1.0)))

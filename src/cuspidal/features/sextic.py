@@ -18,7 +18,6 @@ from cuspidal.base.tolerances import (
     CUSP_REAL_ROOT_TOL,
     POLISH_ITERATIONS,
 )
-from cuspidal.model.kinematics import Manipulator
 
 __all__ = ["cusp_sextic", "cusp_admissibility", "CuspPoints"]
 
@@ -31,7 +30,9 @@ def cusp_sextic(d3: ArrayLike, d4: ArrayLike, r2: ArrayLike) -> np.ndarray:
     d3, d4, r2 : array_like
         Broadcastable manipulator parameters.
     """
-    d3, d4, r2 = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (d3, d4, r2)))
+    d3, d4, r2 = (np.asarray(v, dtype=float) for v in (d3, d4, r2))
+    if not d3.shape == d4.shape == r2.shape:
+        d3, d4, r2 = np.broadcast_arrays(d3, d4, r2)
     r22 = r2 * r2
     return np.stack(
         [
@@ -131,8 +132,10 @@ def _section(points3: np.ndarray) -> np.ndarray:
     return np.column_stack([np.hypot(points3[:, 0], points3[:, 1]), points3[:, 2]])
 
 
-def _polish_sextic(m: Manipulator, t: float) -> float:
+def _polish_sextic(c: np.ndarray, t: float) -> float:
+    """A root ``t`` of the sextic with coefficients ``c`` (:func:`cusp_sextic` of one
+    manipulator, computed once for all its roots), polished by Newton's method."""
     if not np.isfinite(t):  # the root t = inf (theta3 = pi) on lead_S
         return float(t)
-    t = polish_root(cusp_sextic(m.d3, m.d4, m.r2), t, POLISH_ITERATIONS)
+    t = polish_root(c, t, POLISH_ITERATIONS)
     return float(t)

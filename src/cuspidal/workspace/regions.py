@@ -13,6 +13,7 @@ raised precision with exact counts (see :func:`workspace_regions`).
 """
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -44,6 +45,9 @@ from cuspidal.workspace.precise_sweep import PreciseKernel
 from cuspidal.workspace.region_sweep import Region, _sweep_regions
 
 __all__ = ["Regions", "workspace_regions"]
+
+#: ``10^EVENT_DECIMALS``, as :func:`numpy.round` scales by it.
+_EVENT_SCALE = 10.0 ** EVENT_DECIMALS
 
 
 @dataclass(frozen=True)
@@ -117,7 +121,11 @@ class _FloatKernel:
 
     def merge(self, values) -> list:
         """The distinct ``rho`` of one event line (rounded, merged to rounding)."""
-        pts = np.unique(np.round(np.array(values, dtype=float), EVENT_DECIMALS)) if values else []
+        vals = [float(v) for v in values]
+        if all(map(math.isfinite, vals)):  # np.round's operations (rint(v 10^d) / 10^d) in floats
+            pts = sorted({float(round(v * _EVENT_SCALE)) / _EVENT_SCALE for v in vals})
+        else:
+            pts = np.unique(np.round(np.array(vals), EVENT_DECIMALS)).tolist()
         merged: list = []
         for v in pts:
             if not merged or v - merged[-1] > EVENT_MERGE_TOL * max(1.0, v):
