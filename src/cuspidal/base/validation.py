@@ -272,7 +272,8 @@ def check_supported(name: str, value: object) -> None:
     ...     print(str(exc)[:49])
     d4 must be in the supported range [1e-05, 100000]
     """
-    if type(value) is float and SUPPORTED_MIN <= value <= SUPPORTED_MAX:  # the common case
+    v = value.item() if isinstance(value, np.ndarray) and value.shape == () else value
+    if type(v) is float and SUPPORTED_MIN <= v <= SUPPORTED_MAX:  # the common case
         return
     arr = np.asarray(value, dtype=float)
     bad = (arr < SUPPORTED_MIN) | (arr > SUPPORTED_MAX)
