@@ -128,3 +128,29 @@ def test_polish_root_of_one_root_is_the_polyval_iteration():
                 break
             want = want - np.polyval(co, want) / d
         assert polish_root(co, t, 5) == want
+
+
+def test_sign_variations_are_those_of_each_member_evaluated_alone():
+    """The one padded pass against each member of the chain by np.polyval (finite
+    points) and the sign of its leading term (at +-inf), zeros skipped by hand."""
+    rng = np.random.default_rng(21)
+    c = rng.normal(size=(40, 7))
+    c[::5, 0] = 0.0  # ill-conditioned rows too: the count is of the chain as it is
+    with np.errstate(all="ignore"):
+        chain, _ = sturm_chain(c)
+    x = np.column_stack([np.full(40, -np.inf), rng.normal(size=(40, 3)), np.full(40, np.inf)])
+    x[::4, 1] = 0.0
+    got = sign_variations(chain, x)
+    for r in range(40):
+        for j in range(x.shape[1]):
+            signs = []
+            for p in chain:
+                q = p[r]
+                v = np.polyval(q, x[r, j]) if np.isfinite(x[r, j]) else \
+                    q[0] * (1.0 if x[r, j] > 0 or len(q) % 2 == 1 else -1.0)
+                if np.isfinite(v) and v != 0:
+                    signs.append(np.sign(v))
+            if any(not np.isfinite(q).all() for q in (p[r] for p in chain)):
+                continue  # a NaN member (an ill-conditioned row): no count to compare
+            want = sum(a != b for a, b in zip(signs, signs[1:]))
+            assert got[r, j] == want

@@ -270,3 +270,28 @@ def test_offset_formerly_failed_sweeps_against_forward_kinematics(params):
     samples = np.array([r.sample for r in regions.regions])
     assert preimage_count(m, samples, n=2400).tolist() == [r.n_ik for r in regions.regions]
     assert 4 in regions.counts()
+
+
+def test_event_merge_rounds_as_numpy_does():
+    """The float kernel's merge of an event line against np.unique(np.round(...)) and
+    the merge by tolerance written out (the values of the sweep's gaps to the bit)."""
+    from cuspidal.base.tolerances import EVENT_DECIMALS, EVENT_MERGE_TOL
+    from cuspidal.workspace.regions import _FloatKernel
+
+    rng = np.random.default_rng(8)
+    kern = _FloatKernel.__new__(_FloatKernel)
+
+    def by_numpy(vals):
+        want = []
+        for v in np.unique(np.round(np.array(vals, dtype=float), EVENT_DECIMALS)):
+            if not want or v - want[-1] > EVENT_MERGE_TOL * max(1.0, v):
+                want.append(float(v))
+        return want
+
+    for scale in (1e-9, 1e-3, 1.0, 1e3):
+        vals = list(rng.uniform(0.0, scale, 50))
+        vals += [vals[3], vals[7] * (1 + 1e-15), 2.5 / 10**EVENT_DECIMALS]
+        assert kern.merge(vals) == by_numpy(vals)
+        assert len(kern.merge(vals)) < len(vals)  # the repeated values are merged
+    assert kern.merge([]) == []
+    assert kern.merge([0.5, 2.0, np.inf]) == by_numpy([0.5, 2.0, np.inf]) == [0.5, 2.0]
