@@ -7,12 +7,17 @@ import numpy as np
 def torus_image(m, n: int):
     """Images (rho, z) of an (n+1) x (n+1) grid of the torus (theta2, theta3).
 
+    A general 3R (``m.is_general``): ``m.fk`` with ``theta1 = 0``.
+
     With an offset ``r3`` the forward kinematics of the modified-DH chain with
     ``theta1 = 0``: the end point in frame 2 is ``(A, -r3, d4 s3)``, so
     ``x = 1 + A c2 + r3 s2``, ``y = B``, ``z = -A s2 + r3 c2``.
     """
     th = np.linspace(-np.pi, np.pi, n + 1)
     t2, t3 = np.meshgrid(th, th, indexing="ij")
+    if getattr(m, "is_general", False):  # any 3R: the forward kinematics of the DH product
+        p = m.fk(np.stack([np.zeros_like(t2), t2, t3], axis=-1))
+        return np.stack([np.hypot(p[..., 0], p[..., 1]), p[..., 2]], axis=-1)
     A = m.d3 + m.d4 * np.cos(t3)
     B = m.r2 + m.d4 * np.sin(t3)
     r3 = getattr(m, "r3", 0.0)

@@ -131,6 +131,24 @@ TANGENCY_C2_TOL = 1e-12
 #: accurate to ~1e-15 and the other roots are isolated away from it.
 OFFSET_LINE_MATCH_TOL = 1e-9
 
+# a general 3R (singular/general_set, workspace/general_pieces)
+#: A singular line ``theta3 = const`` of a general 3R maps to one point of the
+#: section when the end point lies on axis 2 there: ``|(v1, v2)|`` below this
+#: (relative to the lengths); ``v1 = d3 + d4 cos theta3`` at the rounded root
+#: of the exact line factor is about 1e-16.
+GENERAL_AXIS_TOL = 1e-12
+#: Samples of ``theta3`` per half of the singular set among which the nodes of
+#: a general 3R are looked for (crossings of the image polylines): two nodes of
+#: one pair of curves closer than about 1/400 of a half are not separated.
+GENERAL_NODE_SAMPLES = 401
+#: A polished node: the two image points agree to this (relative to the size
+#: of the point); Newton converges quadratically to ~1e-15.
+GENERAL_NODE_TOL = 1e-10
+#: Two singular configurations of a polished node closer than this (radians,
+#: wrapped) are one point, a fold where two halves meet (sampled polylines of
+#: mirror halves cross next to it): not a node.
+GENERAL_SAME_POINT_TOL = 1e-6
+
 # regions of the section
 #: Levels of the sweep closer than this (relative to the height of the
 #: section) are one level, and the end of a curve piece that close to a level

@@ -38,7 +38,7 @@ from cuspidal.model.dh import cos_sin, general_lift, general_terms
 from cuspidal.model.kinematics import Manipulator, check_manipulator, fk, quartic_from_terms
 from cuspidal.model.quartic_roots import to_fmpq
 
-__all__ = ["quartic_pieces", "cusp_polynomial", "general_cusp_points"]
+__all__ = ["quartic_pieces", "cusp_polynomial", "turning_polynomial", "general_cusp_points"]
 
 #: Bits of the ``arb`` balls in which the roots of ``U`` and the conditions are
 #: evaluated (exact inputs: a higher precision only narrows the balls).
@@ -95,6 +95,50 @@ def _jet(p):
     return (p, p.derivative(), p.derivative().derivative())
 
 
+def _eliminated(jq, ja, jb, jg, S) -> tuple:
+    """``(U, D, Rn, zn)`` of three equations linear in ``(N, R, z)`` (rows of the
+    columns ``jq, ja, jb`` and the constant ``jg``), Cramer's rule and ``N = S R^2/4 + z^2``."""
+    minus_g = tuple(-p for p in jg)
+    D = _det3(jq, ja, jb)
+    Nn, Rn, zn = _det3(minus_g, ja, jb), _det3(jq, minus_g, jb), _det3(jq, ja, minus_g)
+    return Nn * D - S * Rn * Rn / 4 - zn * zn, D, Rn, zn
+
+
+def turning_polynomial(pieces: tuple) -> flint.fmpq_poly:
+    """The polynomial in ``t`` whose real roots hold the ``theta3`` where ``z`` turns
+    along the critical curves (and more: an extra root is harmless).
+
+    Along the critical curve ``P = P_t = 0`` parametrised by its double root
+    ``t``, ``P_R R' + P_z z' = 0``; so ``z' = 0`` with ``R' != 0`` needs ``P_R =
+    q S R / 2 + alpha = 0`` (and ``R' = z' = 0`` is a cusp, ``P_tt = 0``).  The
+    three equations ``P = P_t = P_R = 0`` are linear in ``(N, R, z)``: eliminated
+    as the cusp conditions are (:func:`cusp_polynomial`).
+
+    Raises
+    ------
+    ModelNotAvailable
+        If the elimination is degenerate (its determinant or ``U`` vanishes
+        identically).
+    """
+    q, a, b, g, S = pieces
+    zero = flint.fmpq_poly([])
+    jq = (q, q.derivative(), zero)
+    ja = (a, a.derivative(), q * S / 2)
+    jb = (b, b.derivative(), zero)
+    jg = (g, g.derivative(), a)
+    if b != 0:
+        U, D, _, _ = _eliminated(jq, ja, jb, jg, S)
+        if D == 0:
+            raise ModelNotAvailable("the turning points of the critical curves of a general 3R: "
+                                    "a degenerate elimination")
+    else:
+        U = _det3(jq, ja, jg)
+    if U == 0:
+        raise ModelNotAvailable("the turning points of the critical curves of a general 3R: the "
+                                "polynomial vanishes identically (a degenerate design)")
+    return U
+
+
 def cusp_polynomial(pieces: tuple) -> tuple:
     """``(U, solve)``: the univariate cusp polynomial and the solution of the linear system.
 
@@ -103,11 +147,8 @@ def cusp_polynomial(pieces: tuple) -> tuple:
     """
     q, a, b, g, S = pieces
     jq, ja, jb, jg = (_jet(p) for p in (q, a, b, g))
-    minus_g = tuple(-p for p in jg)
     if b != 0:
-        D = _det3(jq, ja, jb)
-        Nn, Rn, zn = _det3(minus_g, ja, jb), _det3(jq, minus_g, jb), _det3(jq, ja, minus_g)
-        U = Nn * D - S * Rn * Rn / 4 - zn * zn
+        U, D, Rn, zn = _eliminated(jq, ja, jb, jg, S)
 
         def solve(t):
             d = _at(D, t)

@@ -18,6 +18,7 @@ import numpy as np
 from cuspidal.base.tolerances import NODE_EQUATION_TOL, NODE_TOL, NODE_Z_PREC_BITS
 from cuspidal.base.validation import validate_tolerance
 from cuspidal.features import offset_features
+from cuspidal.features.general_nodes import general_node_points
 from cuspidal.features.node_equations import (
     arb_node_equation,
     double_root_pair,
@@ -151,4 +152,5 @@ class NodeModel:
 MODELS: dict[Model, NodeModel] = ModelTable("the node points", {
     Model.FAMILY: NodeModel(_family_node_points),
     Model.OFFSET: NodeModel(offset_features.node_points),
+    Model.GENERAL: NodeModel(general_node_points),
 })

@@ -37,7 +37,7 @@ import numpy as np
 
 __all__ = ["mdh_transform", "cos_sin", "standard_to_modified", "robot_parameters", "frame2_point",
            "general_fk", "general_jacobian", "general_terms", "general_reach_squared",
-           "general_lift"]
+           "general_lift", "general_det_terms"]
 
 
 def mdh_transform(alpha: float, d: float, theta: float, r: float) -> np.ndarray:
@@ -300,3 +300,43 @@ def general_lift(m, theta3, R, z) -> tuple:
     th2 = np.arctan2(v1 * g - v2 * half_f, v1 * half_f + v2 * g)
     c2, s2 = np.cos(th2), np.sin(th2)
     return th2, 1.0 + c2 * v1 - s2 * v2, ca2 * (s2 * v1 + c2 * v2) - sa2 * W
+
+
+def general_det_terms(m, c3, s3, one=1.0, twists=None, lengths=None) -> tuple:
+    """``(a, b, c)`` with ``det J = a cos theta2 + b sin theta2 + c``, in any arithmetic.
+
+    ``det J`` does not depend on ``theta1`` and is linear in ``(c2, s2)``: in
+    frame 2 only the column of joint 1, ``z1 x (p - o1)`` with ``z1 = (sa2 s2,
+    sa2 c2, ca2)`` and ``o1 = -(c2, -s2, r2)``, depends on ``theta2``.  With
+    ``n = (e3 x v) x (z3 x (v - o3))`` (``z3 = (0, -sa3, ca3)``, ``o3 = (d3, 0,
+    0)``) and ``W = v3 + r2``::
+
+        a = n . (sa2 W, ca2, -sa2 v1),  b = n . (ca2, -sa2 W, sa2 v2),
+        c = n . (-ca2 v2, ca2 v1, -sa2).
+
+    ``c3, s3`` may be the homogenised ``1 - t^2, 2 t`` with ``one = 1 + t^2``
+    (polynomials in ``t = tan(theta3/2)``): then every term is ``one^3`` times
+    its value.  At the paper's twists, ``(a, b, c) = d4 (A D, r3 D, A s3)``
+    (:mod:`cuspidal.singular.offset`: ``det J = d4 (A s3 + W cos psi D)``).
+
+    Examples
+    --------
+    >>> from types import SimpleNamespace as M
+    >>> m = M(alpha2=-math.pi / 2, alpha3=math.pi / 2, d3=2.0, d4=1.5, r2=1.0, r3=0.0, r4=0.0)
+    >>> [float(v) for v in general_det_terms(m, 0.0, 1.0)]  # theta3 = pi/2: A = 2, D = 2
+    [6.0, 0.0, 3.0]
+    """
+    ca2, sa2, ca3, sa3 = _twists(m) if twists is None else twists
+    d3, d4, r2, C = (m.d3, m.d4, m.r2, m.r3 + m.r4) if lengths is None else lengths
+    v1 = d3 * one + d4 * c3
+    v2 = ca3 * d4 * s3 - sa3 * C * one
+    v3 = sa3 * d4 * s3 + ca3 * C * one
+    e1 = d4 * c3  # v - o3
+    u = (-v2, v1, 0 * one)  # e3 x v
+    w = (-sa3 * v3 - ca3 * v2, ca3 * e1, sa3 * e1)  # z3 x (v - o3)
+    n = (u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0])
+    W = v3 + r2 * one
+    a = n[0] * sa2 * W + n[1] * ca2 * one - n[2] * sa2 * v1
+    b = n[0] * ca2 * one - n[1] * sa2 * W + n[2] * sa2 * v2
+    c = -n[0] * ca2 * v2 + n[1] * ca2 * v1 - n[2] * sa2 * one
+    return a, b, c

@@ -8,7 +8,8 @@ curves.  What a model must provide is :class:`SingularSetModel`; the models
 are :mod:`cuspidal.singular.family` (the paper's ``r3 = 0``: two ``F2``
 curves and up to two ``F1`` lines, ``det J = d4 F1 F2``) and
 :mod:`cuspidal.singular.offset_set` (``r3 != 0``: arcs between folds, and a
-singular line on ``d4^2 = d3^2 + r2^2``).  The functions below check their
+singular line on ``d4^2 = d3^2 + r2^2``) and :mod:`cuspidal.singular.general_set`
+(any 3R: arcs between folds, loops, singular lines).  The functions below check their
 arguments and call the model of :func:`cuspidal.model.choice.model_of`.
 """
 from __future__ import annotations
@@ -19,7 +20,7 @@ import numpy as np
 
 from cuspidal.model.choice import Model, ModelTable, model_of
 from cuspidal.model.kinematics import Manipulator, check_manipulator
-from cuspidal.singular import family, offset_set
+from cuspidal.singular import family, general_set, offset_set
 from cuspidal.singular.torus_curves import SingularCurve
 
 __all__ = [
@@ -54,7 +55,8 @@ class SingularSetModel(Protocol):
 
 
 #: The model of the singular set for each model of the library.
-MODELS: dict[Model, SingularSetModel] = ModelTable("the singular set", {Model.FAMILY: family, Model.OFFSET: offset_set})
+MODELS: dict[Model, SingularSetModel] = ModelTable("the singular set", {
+    Model.FAMILY: family, Model.OFFSET: offset_set, Model.GENERAL: general_set})
 
 
 def singular_set(m: Manipulator) -> SingularSetModel:

@@ -27,7 +27,7 @@ from cuspidal.features.cusps import cusp_points
 from cuspidal.model.choice import Model, ModelTable, model_of
 from cuspidal.model.kinematics import Manipulator
 from cuspidal.singular.family import arc_point, f2_cos_theta2, f2_theta3
-from cuspidal.workspace import offset_pieces
+from cuspidal.workspace import general_pieces, offset_pieces
 
 __all__ = ["Piece", "abs_z", "breakpoints", "monotone_pieces", "bisect_crossings", "level_crossings",
            "swap_levels"]
@@ -56,13 +56,13 @@ class Piece:
         return max(self.za, self.zb)
 
 
-def abs_z(m: Manipulator, th2, branch):
+def abs_z(m: Manipulator, th2, branch, model: PieceModel | None = None):
     """``(rho, |z|)`` of the point of F2 branch ``branch`` at ``theta2 = th2``.
 
     With ``r3 != 0`` the pieces are parametrised by ``theta3`` instead
     (:func:`cuspidal.workspace.offset_pieces.abs_z`).
     """
-    return MODELS[model_of(m)].abs_z(m, th2, branch)
+    return _model(m, model).abs_z(m, th2, branch)
 
 
 def _family_abs_z(m: Manipulator, th2, branch):
@@ -107,13 +107,13 @@ def _family_breakpoints(m: Manipulator) -> list[np.ndarray]:
     return [np.unique(np.clip(np.array(o), 0.0, np.pi)) for o in out]
 
 
-def monotone_pieces(m: Manipulator) -> list[Piece]:
+def monotone_pieces(m: Manipulator, model: PieceModel | None = None) -> list[Piece]:
     """The pieces between consecutive :func:`breakpoints` of both branches.
 
     With ``r3 != 0``: the pieces of :func:`cuspidal.workspace.offset_pieces.monotone_pieces`
     (``branch`` is the arc's number, ``a, b`` are values of ``theta3``).
     """
-    return MODELS[model_of(m)].monotone_pieces(m)
+    return _model(m, model).monotone_pieces(m)
 
 
 def _offset_monotone_pieces(m: Manipulator) -> list[Piece]:
@@ -132,7 +132,7 @@ def _family_monotone_pieces(m: Manipulator) -> list[Piece]:
     return pieces
 
 
-def _height(m: Manipulator, branch: np.ndarray):
+def _height(m: Manipulator, branch: np.ndarray, model: PieceModel | None = None):
     """``(theta, buffers) -> |z|`` along the pieces of ``branch`` (an array), as :func:`abs_z` computes it.
 
     The predicate of the bisections: only ``|z|``, with the operations of
@@ -141,7 +141,7 @@ def _height(m: Manipulator, branch: np.ndarray):
     three buffers) or :func:`cuspidal.workspace.offset_pieces.section_height` (r3 != 0),
     so the values are those of :func:`abs_z` to the bit.
     """
-    return MODELS[model_of(m)].height(m, branch)
+    return _model(m, model).height(m, branch)
 
 
 def _offset_height(m: Manipulator, branch: np.ndarray):
@@ -163,7 +163,8 @@ def _family_height(m: Manipulator, branch: np.ndarray):
     return height
 
 
-def bisect_crossings(m: Manipulator, pieces: list[Piece], level) -> tuple[np.ndarray, np.ndarray]:
+def bisect_crossings(m: Manipulator, pieces: list[Piece], level,
+                     model: PieceModel | None = None) -> tuple[np.ndarray, np.ndarray]:
     """The parameter (``theta2``, or ``theta3`` with ``r3 != 0``) where each piece
     meets ``|z| = level``: a vectorized bisection of ``CROSS_BISECTIONS`` steps.
 
@@ -175,7 +176,7 @@ def bisect_crossings(m: Manipulator, pieces: list[Piece], level) -> tuple[np.nda
     inc = np.array([p.zb >= p.za for p in pieces])
     lev = np.array([float(v) for v in level]) if isinstance(level, list) else \
         np.asarray(level, dtype=float)
-    height = _height(m, br)
+    height = _height(m, br, model)
     mid, x, y, w = (np.empty_like(lo) for _ in range(4))
     right = np.empty(lo.shape, dtype=bool)
     for _ in range(CROSS_BISECTIONS):  # mid = (lo + hi) / 2; go right where (|z| < level) == inc
@@ -186,14 +187,16 @@ def bisect_crossings(m: Manipulator, pieces: list[Piece], level) -> tuple[np.nda
     return 0.5 * (lo + hi), br
 
 
-def level_crossings(m: Manipulator, pieces: list[Piece], level: np.ndarray) -> np.ndarray:
+def level_crossings(m: Manipulator, pieces: list[Piece], level: np.ndarray,
+                    model: PieceModel | None = None) -> np.ndarray:
     """rho where each piece meets |z| = level (vectorized bisection)."""
     if not pieces:
         return np.empty(0)
-    return abs_z(m, *bisect_crossings(m, pieces, level))[0]
+    return abs_z(m, *bisect_crossings(m, pieces, level, model), model)[0]
 
 
-def swap_levels(m: Manipulator, ps: list[Piece], z_a: float, z_b: float) -> list[float]:
+def swap_levels(m: Manipulator, ps: list[Piece], z_a: float, z_b: float,
+                model: PieceModel | None = None) -> list[float]:
     """Levels in ``(z_a, z_b)`` where two of the pieces ``ps`` cross.
 
     Raises
@@ -201,8 +204,8 @@ def swap_levels(m: Manipulator, ps: list[Piece], z_a: float, z_b: float) -> list
     RuntimeError
         If more than ``MAX_SWAP_PAIRS`` pairs change order between the levels.
     """
-    ra = level_crossings(m, ps, np.full(len(ps), z_a))
-    rb = level_crossings(m, ps, np.full(len(ps), z_b))
+    ra = level_crossings(m, ps, np.full(len(ps), z_a), model)
+    rb = level_crossings(m, ps, np.full(len(ps), z_b), model)
     out = []
     pairs = [(i, j) for i in range(len(ps)) for j in range(i + 1, len(ps))
              if (ra[i] - ra[j]) * (rb[i] - rb[j]) < 0]
@@ -219,7 +222,7 @@ def swap_levels(m: Manipulator, ps: list[Piece], z_a: float, z_b: float) -> list
     hi = np.full(len(pairs), z_b)
     for _ in range(SWAP_BISECTIONS):
         mid = 0.5 * (lo + hi)
-        rm = level_crossings(m, first + second, np.concatenate([mid, mid]))
+        rm = level_crossings(m, first + second, np.concatenate([mid, mid]), model)
         same = (rm[: len(pairs)] - rm[len(pairs):]) * sign0 > 0
         lo = np.where(same, mid, lo)
         hi = np.where(same, hi, mid)
@@ -227,6 +230,18 @@ def swap_levels(m: Manipulator, ps: list[Piece], z_a: float, z_b: float) -> list
     return out
 
 
+
+
+def _model(m: Manipulator, model: PieceModel | None) -> PieceModel:
+    """The piece model of ``m``, or ``model`` if given (the general model's on any manipulator)."""
+    return MODELS[model_of(m)] if model is None else model
+
+
+def _general_monotone_pieces(m: Manipulator) -> list[Piece]:
+    """:func:`monotone_pieces` of a general 3R: :mod:`cuspidal.workspace.general_pieces`
+    (``branch`` is a half of an arc, ``a, b`` are values of ``theta3``, the height
+    is ``z - floor``)."""
+    return [Piece(*p) for p in general_pieces.monotone_pieces(m)]
 
 
 @dataclass(frozen=True)
@@ -249,5 +264,8 @@ MODELS: dict[Model, PieceModel] = ModelTable("the pieces of the critical curves"
     ),
     Model.OFFSET: PieceModel(
         offset_pieces.abs_z, offset_pieces.breakpoints, _offset_monotone_pieces, _offset_height
+    ),
+    Model.GENERAL: PieceModel(
+        general_pieces.abs_z, general_pieces.breakpoints, _general_monotone_pieces, general_pieces.height
     ),
 })

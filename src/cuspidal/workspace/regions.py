@@ -14,7 +14,7 @@ raised precision with exact counts (see :func:`workspace_regions`).
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -27,11 +27,14 @@ from cuspidal.base.tolerances import (
 )
 from cuspidal.base.validation import check_supported
 from cuspidal.features.cusps import cusp_points
+from cuspidal.features.general_cusps import general_cusp_points
+from cuspidal.features.general_nodes import general_node_points
 from cuspidal.features.nodes import node_points
 from cuspidal.features.sextic import CuspPoints
 from cuspidal.model.choice import Model, ModelTable, model_of
 from cuspidal.model.ik import exact_n_ik, n_ik
 from cuspidal.model.kinematics import Manipulator, check_manipulator
+from cuspidal.workspace import float_pieces, general_pieces
 from cuspidal.workspace.float_pieces import (
     Piece,
     abs_z,
@@ -203,9 +206,11 @@ def workspace_regions(m: Manipulator) -> Regions:
     check_manipulator(m)
     for name in ("d3", "d4", "r2"):
         check_supported(name, getattr(m, name))
+    model = MODELS[model_of(m)]
+    if model.route is not None:
+        return model.route(m)
     nodes = node_points(m)
     node_levels = [abs(float(z)) for z in nodes.z]
-    model = MODELS[model_of(m)]
     node_levels += model.crossing_levels(m)
     try:
         regions, levels = _sweep_regions(m, _FloatKernel(m), node_levels)
@@ -227,6 +232,73 @@ def workspace_regions(m: Manipulator) -> Regions:
     return Regions(tuple(regions), levels, nodes)
 
 
+class _WholeSectionKernel(_FloatKernel):
+    """The float kernel on the pieces of :mod:`cuspidal.workspace.general_pieces`, whose
+    height is ``h = z - floor``: the samples are counted at ``z = h + floor``."""
+
+    def __init__(self, m: Manipulator):
+        self.m = m
+        self.model = float_pieces.MODELS[Model.GENERAL]
+        self.floor = general_pieces.floor(m)
+        self.pieces = monotone_pieces(m, self.model)
+        self.has_cusps = len(general_cusp_points(m)) > 0
+        self.max_sweeps = FLOAT_MAX_SWEEPS
+        self.fracs = (0.5, 0.02, 0.25, 0.75, 0.98)
+
+    def crossings(self, pieces: list[Piece], levels) -> np.ndarray:
+        return level_crossings(self.m, pieces, np.array(levels, dtype=float), self.model)
+
+    def rhos_at(self, th3: list, branch: list) -> list[float]:
+        if not th3:
+            return []
+        return abs_z(self.m, np.array(th3, dtype=float), np.array(branch), self.model)[0].tolist()
+
+    def swap_levels(self, ps, z_a, z_b) -> list:
+        return swap_levels(self.m, ps, z_a, z_b, self.model)
+
+    def count(self, S) -> np.ndarray:
+        return n_ik(self.m, S[:, 0].astype(float), S[:, 1].astype(float) + self.floor)
+
+    def exact_count(self, S) -> np.ndarray:
+        return exact_n_ik(self.m, S[:, 0].astype(float), S[:, 1].astype(float) + self.floor)
+
+
+def general_workspace_regions(m: Manipulator) -> Regions:
+    """The regions of the whole section by the general model (any manipulator).
+
+    A general 3R has no symmetry ``z -> -z``: the same sweep runs on the
+    pieces of :mod:`cuspidal.workspace.general_pieces` over the height ``h = z
+    - floor`` (its axis ``h = 0`` lies below the workspace), the nodes of
+    :func:`cuspidal.features.general_nodes.general_node_points` giving the
+    levels where pieces cross (the sweep finds a missed one itself).  Each
+    region is found once: every :class:`Region` has ``symmetric=True`` (it is
+    counted once in :attr:`Regions.n_regions`; ``sample`` has its true ``z``,
+    of either sign) and ``levels`` are values of ``z``.  On the paper's
+    family and the offset it gives their regions, each mirror pair as two.
+
+    Raises
+    ------
+    ModelNotAvailable
+        For ``sin alpha2 = 0`` or a degenerate singular set.
+    RuntimeError
+        If the sweep fails its consistency checks (there is no
+        raised-precision route for this model).
+
+    Examples
+    --------
+    >>> general_workspace_regions(Manipulator(2, 1.5, 1)).counts()  # as workspace_regions
+    [0, 2, 4]
+    """
+    check_manipulator(m)
+    kern = _WholeSectionKernel(m)
+    nodes = general_node_points(m)
+    regions, levels = _sweep_regions(m, kern, [float(z) - kern.floor for z in nodes.z])
+    regions = [replace(r, sample=(r.sample[0], r.sample[1] + kern.floor), symmetric=True)
+               for r in regions]
+    regions.sort(key=lambda r: (r.bounded, r.n_ik, r.sample))  # the outside first
+    return Regions(tuple(regions), levels + kern.floor, nodes)
+
+
 @dataclass(frozen=True)
 class SweepModel:
     """What a model provides to the sweep beyond its pieces: the levels where two
@@ -236,6 +308,9 @@ class SweepModel:
 
     crossing_levels: Callable[[Manipulator], list[float]]
     precise: bool
+    #: A model whose section has no symmetry ``z -> -z`` has its own route
+    #: (the sweep of the whole section, :func:`general_workspace_regions`).
+    route: Callable[[Manipulator], Regions] | None = None
 
 
 def _no_levels(m: Manipulator) -> list[float]:
@@ -250,4 +325,5 @@ def _no_levels(m: Manipulator) -> list[float]:
 MODELS: dict[Model, SweepModel] = ModelTable("the workspace regions", {
     Model.FAMILY: SweepModel(_no_levels, precise=True),
     Model.OFFSET: SweepModel(crossing_levels, precise=False),
+    Model.GENERAL: SweepModel(_no_levels, precise=False, route=general_workspace_regions),
 })

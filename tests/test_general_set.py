@@ -1,0 +1,106 @@
+"""The singular set of any 3R (cuspidal.singular.general_set), each fact by an independent route:
+``det J`` of the DH product, its sign changes on the torus, and the existing models' singular
+sets on the paper's family and the offset (the general formulas called on their inputs)."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from cuspidal import Manipulator
+from cuspidal.base.paths import data_file
+from cuspidal.base.tables import read_csv
+from cuspidal.model.choice import ModelNotAvailable
+from cuspidal.singular import family, general_set, offset_set, singularities
+from cuspidal.singular.torus_curves import homotopy_class
+
+
+def random_general(rng, n: int) -> list[Manipulator]:
+    """Seeded random general 3R: twists away from 0 and pi for alpha2, lengths over d2."""
+    out = []
+    while len(out) < n:
+        a2, a3 = rng.uniform(-math.pi, math.pi, 2)
+        if abs(math.sin(a2)) < 0.2:
+            continue
+        d3, d4 = rng.uniform(0.2, 2.5, 2)
+        r2, r3, r4 = rng.uniform(-1.2, 1.2, 3)
+        out.append(Manipulator(float(d3), float(d4), float(r2), float(r3), alpha2=float(a2),
+                               alpha3=float(a3), r4=float(r4)))
+    return out
+
+
+def table4() -> list[Manipulator]:
+    rows = read_csv(data_file("table4.csv"))
+    return [Manipulator(float(r["d3"]), float(r["d4"]), float(r["r2"])) for r in rows]
+
+
+def random_orthogonal(rng, n: int, offset: bool) -> list[Manipulator]:
+    d3, d4 = rng.uniform(0.1, 2.5, (2, n))
+    r2 = rng.uniform(0.05, 1.5, n)
+    r3 = rng.uniform(0.1, 1.0, n) * rng.choice([-1.0, 1.0], n) if offset else np.zeros(n)
+    return [Manipulator(float(a), float(b), float(c), float(d)) for a, b, c, d in zip(d3, d4, r2, r3)]
+
+
+GENERAL = random_general(np.random.default_rng(2022), 30)
+ORTHOGONAL = (table4() + random_orthogonal(np.random.default_rng(7), 10, False)
+              + random_orthogonal(np.random.default_rng(8), 10, True))
+
+
+@pytest.mark.parametrize("m", GENERAL, ids=repr)
+def test_curves_lie_on_det_j_zero_and_images_are_the_fk(m):
+    for c in general_set.curves(m, 401):
+        assert_allclose(m.det_jacobian(c.theta[:, 0], c.theta[:, 1]), 0.0, atol=1e-9)
+    ims = general_set.images(m, 401)
+    for c, im in zip(general_set.curves(m, 401), ims):
+        p = m.fk(np.column_stack([np.zeros(len(c.theta)), c.theta]))
+        assert_allclose(im, np.column_stack([np.hypot(p[:, 0], p[:, 1]), p[:, 2]]), atol=1e-12)
+
+
+@pytest.mark.parametrize("m", GENERAL[:15], ids=repr)
+def test_arcs_count_the_sign_changes_of_det_j(m):
+    """Above each theta3 the singular set has 2 points per arc covering it (1 per loop):
+    the sign changes of det J round the theta2-circle, on a fine grid."""
+    s = general_set.general_set(m)
+    th2 = np.linspace(-np.pi, np.pi, 8193)[:-1]
+    rng = np.random.default_rng(1)
+    for th3 in rng.uniform(-np.pi, np.pi, 40):
+        if len(s.folds) and np.min(np.abs(np.angle(np.exp(1j * (s.folds - th3))))) < 1e-3:
+            continue
+        d = m.det_jacobian(th2, np.full_like(th2, th3))
+        changes = int(np.sum(np.sign(d) != np.sign(np.roll(d, 1))))
+        inside = sum(any(a.lo <= th3 + k * 2 * np.pi <= a.hi for k in (-1, 0, 1)) for a in s.arcs)
+        assert changes == 2 * inside + 2 * s.loops  # the two loops: one point each
+
+
+def _existing(m):
+    return family if m.r3 == 0.0 else offset_set
+
+
+@pytest.mark.parametrize("m", ORTHOGONAL, ids=repr)
+def test_agrees_with_the_existing_models(m):
+    if m.d3 == m.d4:  # a double F1 line at theta3 = pi: degenerate for the general model
+        with pytest.raises(ModelNotAvailable, match="theta3 = pi"):
+            general_set.general_set(m)
+        return
+    old = _existing(m)
+    assert homotopy_class(general_set.curves(m, 721)) == homotopy_class(old.curves(m, 721))
+    assert general_set.is_generic(m) == singularities.is_generic(m)
+    assert_allclose(np.sort(general_set.point_images(m), axis=0), np.sort(old.point_images(m), axis=0),
+                    atol=1e-9)
+    a, b = general_set.non_smooth_points(m), old.non_smooth_points(m)
+    assert a.shape == b.shape
+    if len(a):
+        d = np.angle(np.exp(1j * (a[:, None, :] - b[None, :, :])))
+        assert np.max(np.min(np.max(np.abs(d), axis=-1), axis=1)) < 1e-6
+
+
+def test_degenerate_designs_raise_or_report():
+    # alpha3 = 0 (axes 2 and 3 parallel): the elbow lines theta3 = 0 and pi, not yet available
+    with pytest.raises(ModelNotAvailable, match="theta3 = pi"):
+        general_set.general_set(Manipulator(1.0, 1.5, 0.5, alpha3=0.0))
+    s = general_set.general_set(Manipulator(1.0, 2.0, 0.5, alpha2=math.pi / 3, alpha3=math.pi / 2))
+    assert len(s.lines) == 2  # the end point on axis 2 at A = 0: two lines, each a point's preimage
+    assert len(general_set.point_images(Manipulator(1.0, 2.0, 0.5, alpha2=math.pi / 3,
+                                                    alpha3=math.pi / 2))) == 2
