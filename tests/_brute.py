@@ -519,3 +519,33 @@ def tangency_points(m, n: int = 600) -> list:
         if not any(np.abs(np.angle(np.exp(1j * (x - y)))).max() < 1e-6 for y in found):
             found.append(x)
     return found
+
+
+def newton_count(m, rho: float, z: float, starts: int = 300, seed: int = 0) -> int:
+    """Number of IK solutions at the section point ``(rho, z)`` by Newton's method on
+    the forward kinematics alone, from ``starts`` seeded random configurations.
+
+    Each start runs 60 full Newton steps on ``fk(theta) = (rho, 0, z)`` (steps
+    capped at 0.5 rad); the converged configurations (residual < 1e-11) are
+    wrapped and merged when within 1e-6: the distinct solutions found.
+    """
+    p = np.array([rho, 0.0, z])
+    rng = np.random.default_rng(seed)
+    th = rng.uniform(-np.pi, np.pi, (starts, 3))
+    for _ in range(60):
+        f = m.fk(th) - p
+        J = m.jacobian(th)
+        with np.errstate(all="ignore"):
+            try:
+                d = np.linalg.solve(J, -f[..., None])[..., 0]
+            except np.linalg.LinAlgError:
+                d = np.stack([np.linalg.lstsq(Ji, -fi, rcond=None)[0] for Ji, fi in zip(J, f)])
+        n = np.linalg.norm(d, axis=1, keepdims=True)
+        th = th + d * np.minimum(1.0, 0.5 / np.maximum(n, 1e-300))
+    ok = np.linalg.norm(m.fk(th) - p, axis=1) < 1e-11
+    sols = np.angle(np.exp(1j * th[ok]))
+    distinct: list[np.ndarray] = []
+    for s in sols:
+        if all(np.max(np.abs(np.angle(np.exp(1j * (s - t))))) > 1e-6 for t in distinct):
+            distinct.append(s)
+    return len(distinct)
