@@ -549,3 +549,33 @@ def newton_count(m, rho: float, z: float, starts: int = 300, seed: int = 0) -> i
         if all(np.max(np.abs(np.angle(np.exp(1j * (s - t))))) > 1e-6 for t in distinct):
             distinct.append(s)
     return len(distinct)
+
+
+def sign_components(m, n: int = 720) -> int:
+    """Connected components of the sign of ``det J`` on an ``n x n`` periodic grid of the torus.
+
+    For a generic manipulator these are its aspects (two cells of one sign that
+    are side neighbours, across the square's sides too, are one component).
+    """
+    from scipy import ndimage
+
+    th = np.linspace(-np.pi, np.pi, n, endpoint=False) + np.pi / n
+    t2, t3 = np.meshgrid(th, th, indexing="ij")
+    pos = m.det_jacobian(t2, t3) > 0
+    total = 0
+    for mask in (pos, ~pos):
+        lab, k = ndimage.label(mask)
+        parent = list(range(k + 1))
+
+        def find(a):
+            while parent[a] != a:
+                parent[a] = parent[parent[a]]
+                a = parent[a]
+            return a
+
+        for a, b in ((lab[0, :], lab[-1, :]), (lab[:, 0], lab[:, -1])):
+            for x, y in zip(a, b):
+                if x and y:
+                    parent[find(x)] = find(y)
+        total += len({find(x) for x in range(1, k + 1)})
+    return total

@@ -59,7 +59,7 @@ TABLES = [
 #: The tables that have no entry yet for a model, listed explicitly: asked for
 #: it they raise ModelNotAvailable (checked below); every other pair is checked.
 MISSING = {
-    Model.GENERAL: [aspects_mod.MODELS, certify.MODELS, classify_mod.CLASSIFIERS],
+    Model.GENERAL: [certify.MODELS, classify_mod.CLASSIFIERS],
 }
 #: The models with every table: the checks below that need several tables run on them.
 COMPLETE = [k for k in Model if not MISSING.get(k)]

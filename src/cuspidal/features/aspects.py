@@ -45,7 +45,7 @@ from numpy.typing import ArrayLike
 from cuspidal.base.numerics import TWO_PI, UnionFind, wrap
 from cuspidal.base.tolerances import CROSSING_DECIMALS, PINCH_TOL, TANGENCY_C2_TOL
 from cuspidal.base.validation import real_array
-from cuspidal.features import offset_features
+from cuspidal.features import general_aspects, offset_features
 from cuspidal.model.choice import Model, ModelTable, model_of
 from cuspidal.model.ik import section_ik
 from cuspidal.model.kinematics import Manipulator, check_manipulator
@@ -183,6 +183,11 @@ def aspects(m: Manipulator) -> Aspects:
 def _offset_aspects(m: Manipulator) -> Aspects:
     """:func:`aspects` with an offset ``r3 != 0`` (:mod:`cuspidal.features.offset_features`)."""
     return Aspects(*offset_features.aspect_parts(m))
+
+
+def _general_aspects(m: Manipulator) -> Aspects:
+    """:func:`aspects` of a general 3R (:mod:`cuspidal.features.general_aspects`)."""
+    return Aspects(*general_aspects.general_aspect_parts(m))
 
 
 def _family_aspects(m: Manipulator) -> Aspects:
@@ -332,5 +337,8 @@ MODELS: dict[Model, AspectModel] = ModelTable("the aspects", {
     Model.FAMILY: AspectModel(_family_aspects, _family_aspect_index, _family_solutions_per_aspect),
     Model.OFFSET: AspectModel(
         _offset_aspects, offset_features.aspect_index, offset_features.solutions_per_aspect
+    ),
+    Model.GENERAL: AspectModel(
+        _general_aspects, general_aspects.general_aspect_index, general_aspects.general_solutions_per_aspect
     ),
 })

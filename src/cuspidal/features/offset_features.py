@@ -34,6 +34,9 @@ to ``R = R0 + r3^2``, ``z^2 = Z0 + r3^2``.
 """
 from __future__ import annotations
 
+from collections.abc import Callable
+from dataclasses import dataclass
+
 import numpy as np
 from numpy.typing import ArrayLike
 
@@ -55,44 +58,77 @@ from cuspidal.model.kinematics import Manipulator
 from cuspidal.model.offset_chart import check_offset
 from cuspidal.singular import offset, offset_arcs
 
-__all__ = ["aspect_parts", "aspect_index", "solutions_per_aspect", "node_points"]
+__all__ = ["AspectChart", "offset_aspect_chart", "aspect_parts", "aspect_index",
+           "solutions_per_aspect", "node_points"]
 
 
-def _cuts(m: Manipulator):
+@dataclass(frozen=True)
+class AspectChart:
+    """What the aspects need of a singular set ``cos psi = g(theta3)``, ``psi = theta2 - phi``.
+
+    The offset's (:func:`offset_aspect_chart`) and any 3R's
+    (:mod:`cuspidal.features.general_aspects`): the arcs, the folds ``(theta3,
+    multiplicity, g)``, the singular lines, ``theta2`` of ``(psi, theta3)``,
+    ``(psi, g)`` of ``(theta2, theta3)``, the non-smooth points, and whether
+    the set is two loops round the ``theta3``-circle (no fold).
+    """
+
+    arcs: tuple
+    folds: tuple
+    lines: np.ndarray
+    theta2_from_psi: Callable
+    psi_and_g: Callable
+    non_smooth_points: Callable
+    loops: bool = False
+
+
+def offset_aspect_chart(m: Manipulator) -> AspectChart:
+    """The :class:`AspectChart` of an offset manipulator (``r3 != 0``)."""
+    f = offset_arcs.folds(m)
+    return AspectChart(
+        offset_arcs.singular_arcs(m), (f.theta3, f.multiplicity, f.g), offset_arcs.singular_line(m),
+        lambda psi, t3: offset_chart.theta2_from_psi(m, psi, t3),
+        lambda t2, t3: (offset_chart.psi_from_theta2(m, t2, t3), offset_chart.singular_cos_psi(m, t3)),
+        lambda: offset.non_smooth_points(m))
+
+
+def _cuts(chart: AspectChart):
     """The cut points of the ``theta3``-circle, sorted in ``[-pi, pi)``, with their kinds.
 
     Returns ``(theta3, kind, g)``: kind ``'lo'``/``'hi'`` (an arc's end),
     ``'touch'`` (an even fold inside an arc), ``'point'`` (an even fold in a
-    gap: an isolated singular point), ``'line'``; ``g`` the value of ``g``
+    gap: an isolated singular point), ``'line'``, ``'none'`` (the one cut of
+    two loops without a line, joining nothing off); ``g`` the value of ``g``
     there (``+-1``; 0 for the line).
     """
-    arcs = offset_arcs.singular_arcs(m)
-    f = offset_arcs.folds(m)
+    arcs = chart.arcs
     cuts = []
     for a in arcs:
         cuts.append((float(wrap(a.lo)), "lo", a.g_lo))
         cuts.append((float(wrap(a.hi)), "hi", a.g_hi))
 
     def in_arc(t: float) -> bool:
-        return any(a.lo < a.lo + np.mod(t - a.lo, TWO_PI) < a.hi for a in arcs)
+        return chart.loops or any(a.lo < a.lo + np.mod(t - a.lo, TWO_PI) < a.hi for a in arcs)
 
-    for t, k, g in zip(f.theta3, f.multiplicity, f.g):
+    for t, k, g in zip(*chart.folds):
         if k % 2 == 0:
             cuts.append((float(t), "touch" if in_arc(t) else "point", float(g)))
-    for t in offset_arcs.singular_line(m):
+    for t in chart.lines:
         cuts.append((float(wrap(t)), "line", 0.0))
+    if not cuts:
+        cuts.append((-np.pi, "none", 0.0))
     cuts.sort()
     return arcs, cuts, in_arc
 
 
-def _pieces(m: Manipulator):
+def _pieces(chart: AspectChart):
     """The elementary intervals, their pieces and the two union-finds.
 
     Returns ``(cuts, in_arc_flags, strict, merged)``; interval ``j`` runs from
     cut ``j`` to cut ``j + 1`` (cyclically); its pieces are ``(j, 'i')`` and
     ``(j, 'o')`` inside an arc, ``(j, 'g')`` outside.
     """
-    arcs, cuts, in_arc = _cuts(m)
+    arcs, cuts, in_arc = _cuts(chart)
     n = len(cuts)
     mids = []
     for j in range(n):
@@ -124,6 +160,9 @@ def _pieces(m: Manipulator):
             merged.union((left, pinched), (right, pinched))
         elif kind == "point":
             both((left, "g"), (right, "g"))
+        elif kind == "none":
+            both((left, "i"), (right, "i"))
+            both((left, "o"), (right, "o"))
         elif inside[left] and inside[right]:  # the line across an arc: X crossings
             merged.union((left, "i"), (right, "o"))
             merged.union((left, "o"), (right, "i"))
@@ -131,13 +170,15 @@ def _pieces(m: Manipulator):
     return cuts, mids, inside, strict, merged
 
 
-def aspect_parts(m: Manipulator) -> tuple:
+def aspect_parts(m: Manipulator, chart: AspectChart | None = None) -> tuple:
     """The fields of :class:`cuspidal.features.aspects.Aspects` for ``m`` (``r3 != 0``).
 
     Parameters
     ----------
     m : Manipulator
-        With ``r3 != 0``.
+        With ``r3 != 0`` (or any, with its ``chart``).
+    chart : AspectChart, optional
+        By default :func:`offset_aspect_chart`.
 
     Returns
     -------
@@ -155,23 +196,26 @@ def aspect_parts(m: Manipulator) -> tuple:
     >>> aspect_parts(Manipulator(1, 2, 0.5, r3=0.3))[:2]
     (3, 3)
     """
-    check_offset(m)
-    cuts, mids, inside, strict, merged = _pieces(m)
+    if chart is None:
+        check_offset(m)
+        chart = offset_aspect_chart(m)
+    cuts, mids, inside, strict, merged = _pieces(chart)
     roots: dict = {}
     for j, mid in enumerate(mids):
         for p in (("i", "o") if inside[j] else ("g",)):
             r = strict.find((j, p))
             if r not in roots:
                 psi = np.pi if p == "o" else 0.0
-                t2 = float(offset_chart.theta2_from_psi(m, psi, mid))
+                t2 = float(chart.theta2_from_psi(psi, mid))
                 roots[r] = (t2, float(wrap(mid)))
     n_merged = len({merged.find(x) for x in list(merged.parent)})
     samples = np.array(list(roots.values()), dtype=float).reshape(-1, 2)
     tangency = any(kind in ("touch", "point") for _, kind, _ in cuts)
-    return len(roots), n_merged, offset.non_smooth_points(m), samples, tangency
+    return len(roots), n_merged, chart.non_smooth_points(), samples, tangency
 
 
-def aspect_index(m: Manipulator, theta2: ArrayLike, theta3: ArrayLike) -> np.ndarray:
+def aspect_index(m: Manipulator, theta2: ArrayLike, theta3: ArrayLike,
+                 chart: AspectChart | None = None) -> np.ndarray:
     """Label of the aspect of configurations of ``m`` (``r3 != 0``), vectorised.
 
     The label ``k`` is the aspect of ``aspect_parts(m)[3][k]`` (the samples
@@ -187,9 +231,11 @@ def aspect_index(m: Manipulator, theta2: ArrayLike, theta3: ArrayLike) -> np.nda
     theta2, theta3 : array_like
         Broadcastable joint angles (radians).
     """
-    check_offset(m)
+    if chart is None:
+        check_offset(m)
+        chart = offset_aspect_chart(m)
     t2, t3 = np.broadcast_arrays(real_array("theta2", theta2), real_array("theta3", theta3))
-    cuts, mids, inside, strict, _ = _pieces(m)
+    cuts, mids, inside, strict, _ = _pieces(chart)
     label: dict = {}
     for j in range(len(mids)):
         for p in (("i", "o") if inside[j] else ("g",)):
@@ -197,16 +243,17 @@ def aspect_index(m: Manipulator, theta2: ArrayLike, theta3: ArrayLike) -> np.nda
     ct = np.array([c[0] for c in cuts])
     w3 = wrap(t3)
     j = (np.searchsorted(ct, w3, side="right") - 1) % len(ct)  # before the first cut: the last
-    psi = offset_chart.psi_from_theta2(m, t2, t3)
+    psi, g = chart.psi_and_g(t2, t3)
     with np.errstate(invalid="ignore"):
-        half = np.arccos(np.clip(offset_chart.singular_cos_psi(m, t3), -1.0, 1.0))
+        half = np.arccos(np.clip(g, -1.0, 1.0))
     inner = np.abs(psi) < half
     table_i = np.array([label[strict.find((k, "i" if inside[k] else "g"))] for k in range(len(mids))])
     table_o = np.array([label[strict.find((k, "o" if inside[k] else "g"))] for k in range(len(mids))])
     return np.where(inner, table_i[j], table_o[j])
 
 
-def solutions_per_aspect(m: Manipulator, points: ArrayLike) -> np.ndarray:
+def solutions_per_aspect(m: Manipulator, points: ArrayLike,
+                         chart: AspectChart | None = None) -> np.ndarray:
     """Number of IK solutions of points in each aspect (``r3 != 0``).
 
     Parameters
@@ -222,16 +269,18 @@ def solutions_per_aspect(m: Manipulator, points: ArrayLike) -> np.ndarray:
     ndarray of int, shape (n_aspects,) or (k, n_aspects)
         Indexed by the labels of :func:`aspect_index`.
     """
-    check_offset(m)
+    if chart is None:
+        check_offset(m)
+        chart = offset_aspect_chart(m)
     p = real_array("points", points, "points (x, y, z) of finite reals")
     single = p.ndim == 1
     p = np.atleast_2d(p)
     if p.shape[-1] != 3 or p.ndim != 2:
         raise ValueError(f"points must have shape (3,) or (k, 3); got {np.shape(points)}")
-    n = aspect_parts(m)[0]
+    n = aspect_parts(m, chart)[0]
     sols = section_ik(m, np.hypot(p[:, 0], p[:, 1]), p[:, 2])
     ok = np.all(np.isfinite(sols), axis=-1)
-    lab = aspect_index(m, np.where(ok, sols[..., 1], 0.0), np.where(ok, sols[..., 2], 0.0))
+    lab = aspect_index(m, np.where(ok, sols[..., 1], 0.0), np.where(ok, sols[..., 2], 0.0), chart)
     out = np.zeros((len(p), n), dtype=int)
     for k in range(n):
         out[:, k] = np.sum(ok & (lab == k), axis=1)
