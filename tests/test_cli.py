@@ -403,16 +403,21 @@ def test_a_closed_pipe_ends_quietly():
     assert proc.returncode == 141
 
 
-def test_cli_dh_general_3r_gives_the_cusps_and_says_what_is_missing(capsys):
+def test_cli_dh_general_3r_gives_the_full_classification(capsys):
     from cuspidal.features.cusps import cusp_points
     from cuspidal.model.kinematics import Manipulator
+    from cuspidal.workspace.regions import general_workspace_regions
 
     m = Manipulator.from_dh(alpha2=2.378, alpha3=-2.4987, d3=1.43, d4=1.676, r2=-0.214, r3=0.517, r4=0.6995)
     code, out, err = run_main(["classify", "--dh", "2.378,-2.4987,1.43,1.676,-0.214,0.517,0.6995", "--json"],
                               capsys)
     assert code == 0 and not err
     d = json.loads(out)
-    assert d["n_cusps"] == len(cusp_points(m)) and "aspects" in d["not_yet_available"]
+    assert d["n_cusps"] == len(cusp_points(m))
+    assert d["region_counts"] == general_workspace_regions(m).counts()
+    assert (d["alpha2"], d["alpha3"], d["r3"], d["r4"]) == (2.378, -2.4987, 0.517, 0.6995)
+    code, out, err = run_main(["classify", "--dh", "2.378,-2.4987,1.43,1.676,-0.214,0.517,0.6995"], capsys)
+    assert code == 0 and "alpha2 = 2.378" in out and "regions" in out and "homotopy" in out
     code, out, err = run_main(["classify", "--dh", "-1.5707963267948966,1.5707963267948966,2,1.5,1,0,0"], capsys)
     assert code == 0 and out == run_main(["classify", "--d3", "2", "--d4", "1.5", "--r2", "1"], capsys)[1]
 
@@ -420,7 +425,7 @@ def test_cli_dh_general_3r_gives_the_cusps_and_says_what_is_missing(capsys):
 @pytest.mark.parametrize(("args", "needle", "status"), [
     (["--dh", "1,2,3"], "seven decimal numbers", 2),
     (["--dh", "1,1,-1,1,0.5,0,0"], "d3 must be", 2),
-    (["--dh", "0,1,1,1,0.5,0,0"], "unresolved", 3),
+    (["--dh", "0,1,1,1,0.5,0,0"], "not yet available", 3),
     (["--dh", "1,1,1,1,0.5,0,0", "--d3", "1"], "not allowed", 2),
 ])
 def test_cli_dh_bad_or_unresolved_one_line(args, needle, status, capsys):

@@ -59,7 +59,7 @@ TABLES = [
 #: The tables that have no entry yet for a model, listed explicitly: asked for
 #: it they raise ModelNotAvailable (checked below); every other pair is checked.
 MISSING = {
-    Model.GENERAL: [certify.MODELS, classify_mod.CLASSIFIERS],
+    Model.GENERAL: [certify.MODELS],
 }
 #: The models with every table: the checks below that need several tables run on them.
 COMPLETE = [k for k in Model if not MISSING.get(k)]
@@ -97,8 +97,9 @@ def test_a_missing_entry_raises_model_not_available(model):
     for table in MISSING[model]:
         with pytest.raises(ModelNotAvailable, match="not yet available for"):
             table[model_of(m)]
-    with pytest.raises(ModelNotAvailable, match="classification"):
-        classify_mod.classify(m)
+    if any(t is classify_mod.CLASSIFIERS for t in MISSING[model]):
+        with pytest.raises(ModelNotAvailable, match="classification"):
+            classify_mod.classify(m)
 
 
 @pytest.mark.parametrize("m", CASES)

@@ -14,6 +14,7 @@ import numpy as np
 
 from cuspidal.base.tolerances import SIDE_DISTANCES
 from cuspidal.base.validation import check_supported
+from cuspidal.classification.classify_general import classify_general
 from cuspidal.classification.classify_offset import (
     check_offset_supported,
     classify_offset,
@@ -36,7 +37,7 @@ from cuspidal.model.kinematics import Manipulator
 from cuspidal.singular.singularities import is_generic, singular_curves
 from cuspidal.singular.torus_curves import homotopy_class
 from cuspidal.workspace.precise_sweep import certified_cusp_count
-from cuspidal.workspace.regions import workspace_regions
+from cuspidal.workspace.regions import check_general_supported, workspace_regions
 
 __all__ = ["classify"]
 
@@ -104,8 +105,11 @@ def classify(m: Manipulator | tuple) -> Classification:
             raise TypeError(f"m must be a Manipulator or a triple (d3, d4, r2) (or (d3, d4, r2, r3)); "
                             f"got {m!r} of type {type(m).__name__}")
         m = Manipulator(*m)
-    for name in ("d3", "d4", "r2"):
-        check_supported(name, getattr(m, name))
+    if m.is_general:  # r2 may be <= 0: the general model checks its own lengths
+        check_general_supported(m)
+    else:
+        for name in ("d3", "d4", "r2"):
+            check_supported(name, getattr(m, name))
     return CLASSIFIERS[model_of(m)](m)
 
 
@@ -198,4 +202,5 @@ def _classify_point(m: Manipulator) -> Classification:
 CLASSIFIERS: dict[Model, Callable[[Manipulator], Classification]] = ModelTable("the classification (classify)", {
     Model.FAMILY: _classify_family,
     Model.OFFSET: _classify_offset,
+    Model.GENERAL: classify_general,
 })

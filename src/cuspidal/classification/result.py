@@ -5,6 +5,8 @@ import json
 import textwrap
 from dataclasses import asdict, dataclass
 
+from cuspidal.model.kinematics import PAPER_ALPHA2, PAPER_ALPHA3
+
 __all__ = ["Classification", "UnresolvedError"]
 
 #: Width of the text of :meth:`Classification.__str__` (a layout choice, not a tolerance).
@@ -128,6 +130,12 @@ class Classification:
         other events between them are not excluded).  ``as_dict`` (and the JSON)
         has the key ``r3``, after ``r2``, only when ``r3 != 0``, so the
         output of ``r3 = 0`` is unchanged.
+    alpha2, alpha3, r4 : float
+        The twists and ``r4`` of a general 3R
+        (:mod:`cuspidal.classification.classify_general`; the paper's by
+        default).  ``as_dict`` has them, after ``r3``, only for a general 3R;
+        ``homotopy`` is then read from its singular set, ``surfaces_on`` is
+        empty (no catalogue of separating surfaces is known) and ``sides`` None.
     """
 
     d3: float
@@ -149,6 +157,9 @@ class Classification:
     sides: tuple[Classification, Classification] | None = None
     sides_note: str | None = None
     r3: float = 0.0
+    alpha2: float = PAPER_ALPHA2
+    alpha3: float = PAPER_ALPHA3
+    r4: float = 0.0
 
     @classmethod
     def from_parts(cls, m, *, n_cusps: int, regions, asp, generic: bool, homotopy: str | None,
@@ -194,6 +205,17 @@ class Classification:
         )
 
     @property
+    def general(self) -> bool:
+        """Whether the manipulator is a general 3R (twists other than the paper's, or ``r4 != 0``)."""
+        return (self.alpha2, self.alpha3, self.r4) != (PAPER_ALPHA2, PAPER_ALPHA3, 0.0)
+
+    def _twists_text(self, fmt: str) -> str:
+        if not self.general:
+            return ""
+        return (f", alpha2 = {self.alpha2:{fmt}}, alpha3 = {self.alpha3:{fmt}}, "
+                f"r4 = {self.r4:{fmt}}")
+
+    @property
     def kind(self) -> str:
         """``'binary'`` or ``'quaternary'``."""
         return "quaternary" if self.n_ik_max == 4 else "binary"
@@ -202,9 +224,12 @@ class Classification:
         """A JSON-ready dictionary."""
         d = asdict(self)
         r3 = d.pop("r3")
-        if r3 != 0.0:  # the key only with an offset, after r2: the output of r3 = 0 is unchanged
+        twists = {k: d.pop(k) for k in ("alpha2", "alpha3", "r4")}
+        after = [("r3", r3)] if r3 != 0.0 or self.general else []
+        after += list(twists.items()) if self.general else []
+        if after:  # the keys only with an offset or a general 3R, after r2: r3 = 0 unchanged
             d = {k: v for key, val in d.items()
-                 for k, v in ([(key, val), ("r3", r3)] if key == "r2" else [(key, val)])}
+                 for k, v in ([(key, val), *after] if key == "r2" else [(key, val)])}
         d["region_counts"] = list(self.region_counts)
         d["surfaces_on"] = list(self.surfaces_on)
         d["sides"] = None if self.sides is None else [s.as_dict() for s in self.sides]
@@ -218,7 +243,7 @@ class Classification:
         cls = self.homotopy if self.homotopy else ("n.g." if not self.generic else "-")
         lines = [
             f"manipulator   d3 = {self.d3:g}, d4 = {self.d4:g}, r2 = {self.r2:g}"
-            + (f", r3 = {self.r3:g}" if self.r3 != 0.0 else "") + " (d2 = 1)",
+            + (f", r3 = {self.r3:g}" if self.r3 != 0.0 else "") + self._twists_text("g") + " (d2 = 1)",
             f"cuspidal      {'yes' if self.cuspidal else 'no'} ({self.n_cusps} cusp points)",
             f"IK solutions  {self.kind} (at most {self.n_ik_max})",
             f"generic       {'yes' if self.generic else 'no'}",
@@ -245,7 +270,7 @@ class Classification:
     def summary(self) -> str:
         """One line: the manipulator and its class."""
         cls = self.homotopy if self.homotopy else ("n.g." if not self.generic else "-")
-        r3 = f", r3 = {self.r3:.12g}" if self.r3 != 0.0 else ""
+        r3 = (f", r3 = {self.r3:.12g}" if self.r3 != 0.0 else "") + self._twists_text(".12g")
         return (f"d3 = {self.d3:.12g}, d4 = {self.d4:.12g}, r2 = {self.r2:.12g}{r3}: "
                 f"{self.n_cusps} cusps, {self.kind}, {'generic' if self.generic else 'non-generic'}, "
                 f"aspects {self.n_aspects_merged} ({self.n_aspects} strict), homotopy {cls}, "

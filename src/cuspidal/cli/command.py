@@ -32,8 +32,6 @@ from cuspidal.classification.classify import classify
 from cuspidal.cli import csv_classify
 from cuspidal.cli.csv_classify import NUMBER, parse_length, parse_offset
 from cuspidal.explorer import sweep
-from cuspidal.features.cusps import cusp_points
-from cuspidal.model.choice import Model, ModelNotAvailable, model_of
 from cuspidal.model.kinematics import Manipulator
 from cuspidal.studies import (
     atlas,
@@ -224,7 +222,7 @@ def build_parser() -> argparse.ArgumentParser:
                         f"default, the paper's family) or of absolute value in {supported}")
     c.add_argument("--dh", type=_dh, action=_Once, metavar="A2,A3,D3,D4,R2,R3,R4",
                    help="any 3R by its modified DH parameters (radians, lengths over d2) instead "
-                        "of --d3 --d4 --r2 --r3; for a general 3R only the cusps are computed so far")
+                        "of --d3 --d4 --r2 --r3 (any 3R: the full classification)")
     c.add_argument("--json", action="store_true", help="print the classification as JSON")
     c.add_argument("--csv", metavar="FILE", action=_Once,
                    help="classify every design of the CSV file FILE (format below) instead")
@@ -350,8 +348,6 @@ def _main(argv: list[str] | None) -> int:
     _check_classify_args(parser, args)
     if args.csv is not None:
         return _classify_file(args)
-    if args.dh is not None and model_of(args.dh) is Model.GENERAL:
-        return _classify_general(args.dh, args.json)
     r3 = 0.0 if args.r3 is None else args.r3
     m = args.dh or Manipulator(d3=args.d3, d4=args.d4, r2=args.r2, r3=r3)  # checked by the parser
     try:
@@ -362,23 +358,6 @@ def _main(argv: list[str] | None) -> int:
         print(json.dumps({"schema": JSON_SCHEMA, "version": __version__, **result.as_dict()}, indent=2))
     else:
         print(result)
-    return 0
-
-
-def _classify_general(m: Manipulator, as_json: bool) -> int:
-    """What is implemented for a general 3R (the cusps); the rest reported as not yet available."""
-    try:
-        n = len(cusp_points(m))
-    except ModelNotAvailable as exc:
-        return _fail(f"unresolved for {m}: {exc}")
-    missing = "aspects, nodes, regions, genericity, homotopy, posture changes"
-    if as_json:
-        print(json.dumps({"schema": JSON_SCHEMA, "version": __version__, "manipulator": repr(m),
-                          "model": "general 3R", "n_cusps": n,
-                          "not_yet_available": missing.split(", ")}, indent=2))
-        return 0
-    print(f"{m}: a general 3R\n  cusp points: {n} ({'a cusp: cuspidal if generic' if n else 'none'})\n"
-          f"  not yet available for a general 3R: {missing}")
     return 0
 
 

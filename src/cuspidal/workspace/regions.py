@@ -204,11 +204,11 @@ def workspace_regions(m: Manipulator) -> Regions:
     [0, 0, 2, 4, 4, 4, 4]
     """
     check_manipulator(m)
-    for name in ("d3", "d4", "r2"):
-        check_supported(name, getattr(m, name))
     model = MODELS[model_of(m)]
     if model.route is not None:
         return model.route(m)
+    for name in ("d3", "d4", "r2"):
+        check_supported(name, getattr(m, name))
     nodes = node_points(m)
     node_levels = [abs(float(z)) for z in nodes.z]
     node_levels += model.crossing_levels(m)
@@ -263,6 +263,20 @@ class _WholeSectionKernel(_FloatKernel):
         return exact_n_ik(self.m, S[:, 0].astype(float), S[:, 1].astype(float) + self.floor)
 
 
+def check_general_supported(m: Manipulator) -> None:
+    """``d3, d4`` and the non-zero ``|r2|, |r3|, |r4|`` in the supported range of the lengths.
+
+    A general 3R may have ``r2 <= 0`` (the offsets along the axes have a
+    sign); their sizes have the range of :func:`cuspidal.base.validation.check_supported`.
+    """
+    for name in ("d3", "d4"):
+        check_supported(name, getattr(m, name))
+    for name in ("r2", "r3", "r4"):
+        v = getattr(m, name)
+        if v != 0.0:
+            check_supported(f"|{name}|", abs(v))
+
+
 def general_workspace_regions(m: Manipulator) -> Regions:
     """The regions of the whole section by the general model (any manipulator).
 
@@ -278,6 +292,9 @@ def general_workspace_regions(m: Manipulator) -> Regions:
 
     Raises
     ------
+    ValueError
+        If ``d3``, ``d4`` or ``|r2|, |r3|, |r4|`` (when not 0) are outside the
+        supported range (:func:`check_general_supported`).
     ModelNotAvailable
         For ``sin alpha2 = 0`` or a degenerate singular set.
     RuntimeError
@@ -290,6 +307,7 @@ def general_workspace_regions(m: Manipulator) -> Regions:
     [0, 2, 4]
     """
     check_manipulator(m)
+    check_general_supported(m)
     kern = _WholeSectionKernel(m)
     nodes = general_node_points(m)
     regions, levels = _sweep_regions(m, kern, [float(z) - kern.floor for z in nodes.z])
