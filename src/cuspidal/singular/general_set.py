@@ -215,8 +215,10 @@ def half_point(m: Manipulator, theta3: ArrayLike, sign: ArrayLike) -> tuple:
     Examples
     --------
     >>> m = Manipulator(2, 1.5, 1, alpha3=1.1)
-    >>> rho, z, th2 = half_point(m, np.linspace(-1, 1, 5), 1.0)
-    >>> bool(np.all(np.abs(m.det_jacobian(th2, np.linspace(-1, 1, 5))) < 1e-12))
+    >>> arc = general_set(m).arcs[0]
+    >>> th3 = arc_theta3(arc.lo, arc.hi, np.linspace(0, 1, 5))  # on the arc
+    >>> rho, z, th2 = half_point(m, th3, 1.0)
+    >>> bool(np.all(np.abs(m.det_jacobian(th2, th3)) < 1e-12))
     True
     """
     th = np.asarray(theta3, dtype=float)
