@@ -14,13 +14,13 @@ from cuspidal.classification.classify_general import classify_general
 from cuspidal.classification.result import UnresolvedError
 from cuspidal.model.choice import ModelNotAvailable
 
-from .test_general_set import ORTHOGONAL, random_general
+from .test_general_set import ORTHOGONAL, quick_then_slow, random_general
 
 FIELDS = ("n_cusps", "n_nodes", "n_aspects", "n_aspects_merged", "generic", "n_ik_max", "homotopy",
           "void", "n_regions", "region_counts", "cuspidal")
 
 
-@pytest.mark.parametrize("m", [m for m in ORTHOGONAL if m.d3 != m.d4], ids=repr)
+@pytest.mark.parametrize("m", quick_then_slow([m for m in ORTHOGONAL if m.d3 != m.d4], 7))
 def test_agrees_with_the_existing_models(m):
     old = classify(m)
     if old.surfaces_on or not old.generic:
@@ -29,7 +29,7 @@ def test_agrees_with_the_existing_models(m):
     assert {f: getattr(new, f) for f in FIELDS} == {f: getattr(old, f) for f in FIELDS}
 
 
-@pytest.mark.parametrize("m", random_general(np.random.default_rng(5), 6), ids=repr)
+@pytest.mark.parametrize("m", quick_then_slow(random_general(np.random.default_rng(5), 6), 2))
 def test_a_general_classification_is_complete_and_consistent(m):
     c = classify(m)
     assert c.general and (c.alpha2, c.alpha3, c.r4) == (m.alpha2, m.alpha3, m.r4)

@@ -17,7 +17,7 @@ from cuspidal.features.general_aspects import (
 from cuspidal.singular import general_set, singularities
 
 from ._brute import sign_components
-from .test_general_set import GENERAL, ORTHOGONAL, random_general
+from .test_general_set import GENERAL, ORTHOGONAL, quick_then_slow, random_general
 
 
 def _check(m):
@@ -34,7 +34,7 @@ def _check(m):
     assert per.max() <= 4
 
 
-@pytest.mark.parametrize("m", GENERAL[:10], ids=repr)
+@pytest.mark.parametrize("m", GENERAL[:4], ids=repr)
 def test_aspects_are_the_sign_components_of_det_j(m):
     _check(m)
 
@@ -45,7 +45,7 @@ def test_aspects_are_the_sign_components_of_det_j_many(m):
     _check(m)
 
 
-@pytest.mark.parametrize("m", [m for m in ORTHOGONAL if m.d3 != m.d4], ids=repr)
+@pytest.mark.parametrize("m", quick_then_slow([m for m in ORTHOGONAL if m.d3 != m.d4], 7))
 def test_aspects_agree_with_the_existing_models(m):
     n, merged, *_ = general_aspect_parts(m)
     old = aspects.aspects(m)

@@ -12,7 +12,7 @@ from cuspidal.features.nodes import node_points
 from cuspidal.singular import general_set, singularities
 
 from ._brute import curve_self_intersections
-from .test_general_set import GENERAL, ORTHOGONAL
+from .test_general_set import GENERAL, ORTHOGONAL, quick_then_slow
 
 
 def _section(m, theta):
@@ -20,7 +20,7 @@ def _section(m, theta):
     return np.column_stack([np.hypot(p[:, 0], p[:, 1]), p[:, 2]])
 
 
-@pytest.mark.parametrize("m", GENERAL, ids=repr)
+@pytest.mark.parametrize("m", quick_then_slow(GENERAL, 5))
 def test_nodes_are_two_singular_points_on_one_image_point(m):
     nd = general_node_points(m)
     for p, pair in zip(nd.points, nd.theta):
@@ -30,8 +30,8 @@ def test_nodes_are_two_singular_points_on_one_image_point(m):
     assert len(nd) == curve_self_intersections(general_set.images(m, 6001))
 
 
-@pytest.mark.parametrize("m", [m for m in ORTHOGONAL if m.d3 != m.d4 and singularities.is_generic(m)],
-                         ids=repr)
+@pytest.mark.parametrize("m", quick_then_slow(
+    [m for m in ORTHOGONAL if m.d3 != m.d4 and singularities.is_generic(m)], 6))
 def test_nodes_agree_with_the_existing_models(m):
     a, b = general_node_points(m).points, node_points(m).points
     assert a.shape == b.shape

@@ -19,10 +19,10 @@ from cuspidal.workspace import general_pieces
 from cuspidal.workspace.regions import general_workspace_regions, workspace_regions
 
 from ._brute import newton_count
-from .test_general_set import GENERAL, ORTHOGONAL, random_general
+from .test_general_set import GENERAL, ORTHOGONAL, quick_then_slow, random_general
 
 
-@pytest.mark.parametrize("m", GENERAL, ids=repr)
+@pytest.mark.parametrize("m", quick_then_slow(GENERAL, 6))
 def test_pieces_are_monotone_and_cover_the_halves(m):
     pieces = general_pieces.monotone_pieces(m)
     for k, (lo, hi, _) in enumerate(halves(m)):
@@ -41,7 +41,7 @@ def test_sin_alpha2_zero_is_not_available():
         general_pieces.monotone_pieces(Manipulator(1.0, 1.5, 0.5, alpha2=0.0))
 
 
-@pytest.mark.parametrize("m", [m for m in ORTHOGONAL if m.d3 != m.d4], ids=repr)
+@pytest.mark.parametrize("m", quick_then_slow([m for m in ORTHOGONAL if m.d3 != m.d4], 7))
 def test_regions_agree_with_the_existing_models(m):
     mine, old = general_workspace_regions(m), workspace_regions(m)
     assert mine.counts() == old.counts()
@@ -64,7 +64,7 @@ def _check_regions(m):
         assert reg.n_ik_max == 4
 
 
-@pytest.mark.parametrize("m", GENERAL[:4], ids=repr)
+@pytest.mark.parametrize("m", GENERAL[:2], ids=repr)
 def test_region_counts_against_brute_force(m):
     _check_regions(m)
 

@@ -48,7 +48,13 @@ ORTHOGONAL = (table4() + random_orthogonal(np.random.default_rng(7), 10, False)
               + random_orthogonal(np.random.default_rng(8), 10, True))
 
 
-@pytest.mark.parametrize("m", GENERAL, ids=repr)
+def quick_then_slow(ms: list, quick: int) -> list:
+    """The first ``quick`` manipulators as plain cases, the others marked slow (the test budget)."""
+    return [pytest.param(m, id=repr(m), marks=() if i < quick else pytest.mark.slow)
+            for i, m in enumerate(ms)]
+
+
+@pytest.mark.parametrize("m", quick_then_slow(GENERAL, 8))
 def test_curves_lie_on_det_j_zero_and_images_are_the_fk(m):
     for c in general_set.curves(m, 401):
         assert_allclose(m.det_jacobian(c.theta[:, 0], c.theta[:, 1]), 0.0, atol=1e-9)
@@ -58,7 +64,7 @@ def test_curves_lie_on_det_j_zero_and_images_are_the_fk(m):
         assert_allclose(im, np.column_stack([np.hypot(p[:, 0], p[:, 1]), p[:, 2]]), atol=1e-12)
 
 
-@pytest.mark.parametrize("m", GENERAL[:15], ids=repr)
+@pytest.mark.parametrize("m", quick_then_slow(GENERAL[:15], 4))
 def test_arcs_count_the_sign_changes_of_det_j(m):
     """Above each theta3 the singular set has 2 points per arc covering it (1 per loop):
     the sign changes of det J round the theta2-circle, on a fine grid."""
@@ -78,7 +84,7 @@ def _existing(m):
     return family if m.r3 == 0.0 else offset_set
 
 
-@pytest.mark.parametrize("m", ORTHOGONAL, ids=repr)
+@pytest.mark.parametrize("m", quick_then_slow(ORTHOGONAL, 8))
 def test_agrees_with_the_existing_models(m):
     if m.d3 == m.d4:  # a double F1 line at theta3 = pi: degenerate for the general model
         with pytest.raises(ModelNotAvailable, match="theta3 = pi"):
