@@ -64,6 +64,10 @@ MISSING = {
 #: The models with every table: the checks below that need several tables run on them.
 COMPLETE = [k for k in Model if not MISSING.get(k)]
 CASES = [pytest.param(m, id=f"{k.name}-{m!r}") for k in COMPLETE for m in EXAMPLES[k]]
+#: The models missing at most ``certify.MODELS``: the checks that do not use it run on them too.
+WITHOUT_CERTIFY = [k for k in Model if all(t is certify.MODELS for t in MISSING.get(k, []))]
+CASES_WITHOUT_CERTIFY = [pytest.param(m, id=f"{k.name}-{m!r}") for k in WITHOUT_CERTIFY
+                         for m in EXAMPLES[k]]
 ALL_CASES = [pytest.param(m, id=f"{k.name}-{m!r}") for k, ms in EXAMPLES.items() for m in ms]
 
 
@@ -102,14 +106,14 @@ def test_a_missing_entry_raises_model_not_available(model):
             classify_mod.classify(m)
 
 
-@pytest.mark.parametrize("m", CASES)
+@pytest.mark.parametrize("m", CASES_WITHOUT_CERTIFY)
 def test_singular_curves_lie_on_det_j_zero(m):
     scale = m.d4 * (1.0 + m.d3 + m.d4 + m.r2 + abs(m.r3)) ** 2
     for c in singularities.singular_curves(m, n=401):
         assert_allclose(m.det_jacobian(c.theta[:, 0], c.theta[:, 1]), 0.0, atol=1e-9 * scale)
 
 
-@pytest.mark.parametrize("m", CASES)
+@pytest.mark.parametrize("m", CASES_WITHOUT_CERTIFY)
 def test_critical_curves_are_the_images_of_the_singular_curves(m):
     n = 401
     curves = singularities.singular_curves(m, n)
@@ -132,7 +136,7 @@ def test_non_smooth_points_zero_det_j_and_its_gradient(m):
         assert_allclose(g, 0.0, atol=1e-7)
 
 
-@pytest.mark.parametrize("m", CASES)
+@pytest.mark.parametrize("m", CASES_WITHOUT_CERTIFY)
 def test_cusps_and_nodes_are_singular_configurations_mapping_to_their_points(m):
     cp = cusps.cusp_points(m)
     if len(cp.points):
@@ -145,7 +149,7 @@ def test_cusps_and_nodes_are_singular_configurations_mapping_to_their_points(m):
         assert np.max(np.abs(np.angle(np.exp(1j * (pair[0] - pair[1]))))) > 1e-3
 
 
-@pytest.mark.parametrize("m", CASES)
+@pytest.mark.parametrize("m", CASES_WITHOUT_CERTIFY)
 def test_solutions_per_aspect_add_up_to_the_ik_count(m):
     if not singularities.is_generic(m):
         pytest.skip("aspect labels need a generic manipulator")
@@ -188,7 +192,7 @@ def test_the_lift_recovers_theta2_and_the_reach_bounds_fk(m):
     assert_allclose(np.angle(np.exp(1j * (th2 - th[:, 1]))), 0.0, atol=1e-7)
 
 
-@pytest.mark.parametrize("m", CASES)
+@pytest.mark.parametrize("m", CASES_WITHOUT_CERTIFY)
 def test_pieces_have_monotone_height_between_their_ends(m):
     for piece in float_pieces.monotone_pieces(m):
         s = np.linspace(piece.a, piece.b, 41)

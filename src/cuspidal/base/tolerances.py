@@ -148,6 +148,13 @@ GENERAL_NODE_TOL = 1e-10
 #: wrapped) are one point, a fold where two halves meet (sampled polylines of
 #: mirror halves cross next to it): not a node.
 GENERAL_SAME_POINT_TOL = 1e-6
+#: The step (radians of ``theta3``) of the central differences of the Newton
+#: polish of a node: about the cube root of the rounding, for an error ~1e-11
+#: in the slope (the iteration converges regardless; the residual is checked).
+GENERAL_NODE_FD_STEP = 1e-7
+#: Nodes found from several polyline crossings are one when their points agree
+#: to this many decimals (polished nodes agree to ~1e-14).
+GENERAL_NODE_DECIMALS = 9
 
 # regions of the section
 #: Levels of the sweep closer than this (relative to the height of the

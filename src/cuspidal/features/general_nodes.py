@@ -22,6 +22,8 @@ import numpy as np
 
 from cuspidal.base.numerics import wrap
 from cuspidal.base.tolerances import (
+    GENERAL_NODE_DECIMALS,
+    GENERAL_NODE_FD_STEP,
     GENERAL_NODE_SAMPLES,
     GENERAL_NODE_TOL,
     GENERAL_SAME_POINT_TOL,
@@ -56,7 +58,7 @@ def _segment_crossings(P: np.ndarray, Q: np.ndarray, same: bool) -> tuple:
 def _polish(m: Manipulator, hi, hj, x, y) -> tuple:
     """Newton on ``image_i(x) - image_j(y) = 0`` (central differences)."""
     (_, _, si), (_, _, sj) = hi, hj
-    h = 1e-7
+    h = GENERAL_NODE_FD_STEP
     for _ in range(2 * POLISH_ITERATIONS):
         pi = np.array(half_point(m, [x - h, x, x + h], si)[:2])
         pj = np.array(half_point(m, [y - h, y, y + h], sj)[:2])
@@ -113,7 +115,7 @@ def general_node_points(m: Manipulator, tol: float | None = None) -> CuspPoints:
     if not found:
         return CuspPoints(np.empty((0, 2)), np.empty((0, 2, 3)))
     pts = np.array([f[0] for f in found])
-    key = np.round(pts, 9)
+    key = np.round(pts, GENERAL_NODE_DECIMALS)
     _, keep = np.unique(key, axis=0, return_index=True)
     pts, theta = pts[keep], np.array([found[k][1] for k in keep])
     order = np.lexsort((pts[:, 0], pts[:, 1]))
