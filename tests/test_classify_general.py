@@ -49,8 +49,8 @@ def test_the_paper_family_keeps_its_json_and_text():
 def test_degenerate_designs_raise_clear_errors():
     with pytest.raises(ModelNotAvailable, match="sin"):
         classify(Manipulator(1.0, 1.5, 0.5, alpha2=0.0, alpha3=1.0))
-    with pytest.raises(ModelNotAvailable, match="theta3 = pi"):
-        classify(Manipulator(1.0, 1.5, 0.5, alpha2=1.0, alpha3=0.0))
+    with pytest.raises(ModelNotAvailable, match="elbow lines"):  # their images are curves
+        classify(Manipulator(1.0, 1.5, 0.5, alpha3=0.0))
     with pytest.raises(ValueError, match="r2"):
         classify(Manipulator(1.0, 1.5, 1e6, alpha2=1.0, alpha3=math.pi / 3))
     assert issubclass(UnresolvedError, RuntimeError)

@@ -67,3 +67,8 @@ def test_labels_of_configurations_are_constant_on_each_aspect():
     # neighbours with one label never straddle a sign change of det J
     same = lab[1:, :] == lab[:-1, :]
     assert not np.any(same & (np.sign(d[1:, :]) != np.sign(d[:-1, :])))
+
+
+def test_an_elbow_arm_has_the_four_aspects_of_its_sign_components():
+    m = Manipulator(1.0, 1.5, 0.5, alpha3=0.0)  # axes 2 and 3 parallel: two elbow lines and an arc
+    assert general_aspect_parts(m)[0] == sign_components(m) == 4

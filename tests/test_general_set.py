@@ -12,7 +12,6 @@ from numpy.testing import assert_allclose
 from cuspidal import Manipulator
 from cuspidal.base.paths import data_file
 from cuspidal.base.tables import read_csv
-from cuspidal.model.choice import ModelNotAvailable
 from cuspidal.singular import family, general_set, offset_set, singularities
 from cuspidal.singular.torus_curves import homotopy_class
 
@@ -86,11 +85,7 @@ def _existing(m):
 
 @pytest.mark.parametrize("m", quick_then_slow(ORTHOGONAL, 8))
 def test_agrees_with_the_existing_models(m):
-    if m.d3 == m.d4:  # a double F1 line at theta3 = pi: degenerate for the general model
-        with pytest.raises(ModelNotAvailable, match="theta3 = pi"):
-            general_set.general_set(m)
-        return
-    old = _existing(m)
+    old = _existing(m)  # Table 4 (c), d3 = d4: the double F1 line theta3 = pi, a root at t = inf
     assert homotopy_class(general_set.curves(m, 721)) == homotopy_class(old.curves(m, 721))
     assert general_set.is_generic(m) == singularities.is_generic(m)
     assert_allclose(np.sort(general_set.point_images(m), axis=0), np.sort(old.point_images(m), axis=0),
@@ -103,9 +98,14 @@ def test_agrees_with_the_existing_models(m):
 
 
 def test_degenerate_designs_raise_or_report():
-    # alpha3 = 0 (axes 2 and 3 parallel): the elbow lines theta3 = 0 and pi, not yet available
-    with pytest.raises(ModelNotAvailable, match="theta3 = pi"):
-        general_set.general_set(Manipulator(1.0, 1.5, 0.5, alpha3=0.0))
+    # alpha3 = 0 (axes 2 and 3 parallel, an elbow arm): the elbow lines theta3 = 0 and pi (the
+    # second a common root at t = inf), crossing the arc: not generic
+    elbow = Manipulator(1.0, 1.5, 0.5, alpha3=0.0)
+    s = general_set.general_set(elbow)
+    assert_allclose(np.sort(np.abs(s.lines)), [0.0, np.pi]) and not general_set.is_generic(elbow)
+    th2 = np.linspace(-np.pi, np.pi, 7)
+    for a in s.lines:
+        assert_allclose(elbow.det_jacobian(th2, np.full(7, a)), 0.0, atol=1e-12)
     s = general_set.general_set(Manipulator(1.0, 2.0, 0.5, alpha2=math.pi / 3, alpha3=math.pi / 2))
     assert len(s.lines) == 2  # the end point on axis 2 at A = 0: two lines, each a point's preimage
     assert len(general_set.point_images(Manipulator(1.0, 2.0, 0.5, alpha2=math.pi / 3,

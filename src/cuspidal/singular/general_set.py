@@ -14,8 +14,10 @@ twists' cosines and sines too) as polynomials in ``t = tan(theta3 / 2)``
 (times ``(1 + t^2)^3``):
 
 * the common factor ``G = gcd(a, b, c)``: each real root is a *singular line*
-  ``theta3 = const`` (every ``theta2``; the paper's ``F1`` lines), whose
-  image is one point when the end point lies on axis 2 there;
+  ``theta3 = const`` (every ``theta2``; the paper's ``F1`` lines, the elbow
+  lines ``theta3 = 0, pi`` of parallel axes 2 and 3), whose image is one point
+  when the end point lies on axis 2 there; a common root at ``t = inf`` (all
+  of ``a, b, c`` below their formal degree) is the line ``theta3 = pi``;
 * the *folds*: the real roots of ``F = c'^2 - a'^2 - b'^2`` (``a' = a / G``
   ...), with their multiplicities; ``|g| <= 1`` where ``F <= 0``;
 * between consecutive folds of odd multiplicity where ``F < 0``, an *arc*
@@ -27,8 +29,8 @@ twists' cosines and sines too) as polynomials in ``t = tan(theta3 / 2)``
 
 Non-smooth points (``det J`` and its gradient vanish): folds of
 multiplicity >= 2, and the points where a singular line meets an arc or a
-loop.  A line of multiplicity >= 2, or one at ``theta3 = pi``, a vanishing
-``F`` or ``det J``: degenerate designs, which raise
+loop; a line of multiplicity >= 2 is non-generic too.  A vanishing ``F`` or
+``det J``, or a common factor of odd degree: degenerate designs, which raise
 :class:`~cuspidal.model.choice.ModelNotAvailable` rather than get an answer.
 """
 from __future__ import annotations
@@ -104,9 +106,9 @@ def general_set(m: Manipulator) -> GeneralSet:
     Raises
     ------
     ModelNotAvailable
-        On a degenerate design: ``det J`` identically zero, a singular line
-        at ``theta3 = pi``, ``F`` identically zero, or ``F`` zero at the sign
-        test between two folds.
+        On a degenerate design: ``det J`` identically zero, a common factor
+        of odd degree, ``F`` identically zero, or ``F`` zero at the sign test
+        between two folds.
 
     Examples
     --------
@@ -130,22 +132,27 @@ def _general_set(m: Manipulator) -> GeneralSet:
     a, b, c = _exact_terms(m)
     if a == 0 and b == 0 and c == 0:
         raise ModelNotAvailable(f"the singular set of {m!r}: det J vanishes identically (degenerate)")
-    if all(p.degree() < _DEGREE for p in (a, b, c)):
-        raise ModelNotAvailable(f"the singular set of {m!r}: a singular line at theta3 = pi "
-                                "(a degenerate design): not yet available")
     G = a.gcd(b).gcd(c)
     lines = [(_theta3(t), k) for t, k in _real_roots(G)]
+    # a line at theta3 = pi (t = inf): every term of degree below the formal one
+    at_inf = _DEGREE - max(p.degree() for p in (a, b, c))
+    if at_inf > 0:
+        lines.append((-np.pi, at_inf))
+    degree = _DEGREE - G.degree() - at_inf  # the formal degree of the reduced terms
+    if degree % 2:
+        raise ModelNotAvailable(f"the singular set of {m!r}: a common factor of odd degree "
+                                "(a degenerate design): not yet available")
     a, b, c = (p / G for p in (a, b, c))  # exact division
     F = c * c - a * a - b * b
     if F == 0:
         raise ModelNotAvailable(f"the singular set of {m!r}: |g| = 1 identically (degenerate)")
     folds = [(_theta3(t), k) for t, k in _real_roots(F)]
-    at_pi = 2 * (_DEGREE - G.degree()) - F.degree()
+    at_pi = 2 * degree - F.degree()
     if at_pi > 0:
         folds.append((-np.pi, at_pi))
     folds.sort()
-    red = tuple(np.array([float(p[k]) for k in range(_DEGREE - G.degree(), -1, -1)]) for p in (a, b, c))
-    if G.degree() == 0:
+    red = tuple(np.array([float(p[k]) for k in range(degree, -1, -1)]) for p in (a, b, c))
+    if degree == _DEGREE:
         red = ()
     th = np.array([f[0] for f in folds], dtype=float)
     g_at = branch_terms(m, th, red)[0] if len(th) else np.empty(0)

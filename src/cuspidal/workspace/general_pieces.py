@@ -34,7 +34,7 @@ from cuspidal.features.general_cusps import general_cusp_points, quartic_pieces,
 from cuspidal.model.choice import ModelNotAvailable
 from cuspidal.model.dh import cos_sin, general_reach_squared
 from cuspidal.model.kinematics import Manipulator, check_manipulator
-from cuspidal.singular.general_set import general_set, half_point, halves
+from cuspidal.singular.general_set import general_set, half_point, halves, images
 from cuspidal.singular.offset_arcs import _real_roots
 
 __all__ = ["floor", "abs_z", "height", "breakpoints", "monotone_pieces"]
@@ -45,6 +45,10 @@ def _check(m: Manipulator) -> None:
     if cos_sin(m.alpha2)[1] == 0.0:
         raise ModelNotAvailable("the critical curves of a general 3R with sin(alpha2) = 0 (axes 1 "
                                 "and 2 parallel): not yet available")
+    if len(images(m, 3)) > 2 * len(general_set(m).arcs) + 2 * general_set(m).loops:
+        raise ModelNotAvailable("the critical curves of a general 3R with a singular line whose image "
+                                "is a curve (e.g. the elbow lines theta3 = 0, pi of parallel axes 2 and "
+                                "3): the pieces do not cover it yet")
 
 
 def floor(m: Manipulator) -> float:
@@ -105,7 +109,9 @@ def monotone_pieces(m: Manipulator) -> list[tuple[int, float, float, float, floa
     Raises
     ------
     ModelNotAvailable
-        For ``sin alpha2 = 0`` or a degenerate design (see :func:`general_set`).
+        For ``sin alpha2 = 0``, a singular line whose image is a curve (not
+        covered by the pieces yet), or a degenerate design (see
+        :func:`cuspidal.singular.general_set.general_set`).
     RuntimeError
         If ``z`` is not monotone on a piece (a turning point was missed: the
         manipulator is very near a degenerate one).
