@@ -110,3 +110,16 @@ def test_degenerate_designs_raise_or_report():
     assert len(s.lines) == 2  # the end point on axis 2 at A = 0: two lines, each a point's preimage
     assert len(general_set.point_images(Manipulator(1.0, 2.0, 0.5, alpha2=math.pi / 3,
                                                     alpha3=math.pi / 2))) == 2
+
+
+@pytest.mark.parametrize("m", quick_then_slow(GENERAL, 6))
+def test_exact_curve_classes_are_those_of_dense_polylines(m):
+    assert homotopy_class(general_set.curve_classes(m)) == homotopy_class(general_set.curves(m, 20001))
+
+
+def test_exact_curve_classes_where_a_coarse_polyline_misreads_an_arc():
+    # phi turns fast along the second arc: 721 points read it (0, 0), the exact class is (1, 0)
+    m = Manipulator(1.7964555548363554, 2.3454269500672646, -0.6549363280831472, -0.8551023444424154,
+                    alpha2=-1.9327689457589936, alpha3=-0.9617943878520125, r4=-0.19836823805040749)
+    assert homotopy_class(general_set.curve_classes(m)) == "2(1,0)"
+    assert homotopy_class(general_set.curves(m, 20001)) == "2(1,0)"

@@ -137,6 +137,10 @@ OFFSET_LINE_MATCH_TOL = 1e-9
 #: (relative to the lengths); ``v1 = d3 + d4 cos theta3`` at the rounded root
 #: of the exact line factor is about 1e-16.
 GENERAL_AXIS_TOL = 1e-12
+#: Samples of ``theta3`` on which the winding of ``phi = atan2(b, a)`` along a
+#: loop of a general 3R is read (``np.unwrap``: a step of ``phi`` above ``pi``
+#: between samples would be misread; ``W = |(a, b)|`` stays away from 0 on a loop).
+GENERAL_WINDING_SAMPLES = 65537
 #: Samples of ``theta3`` per half of the singular set among which the nodes of
 #: a general 3R are looked for (crossings of the image polylines): two nodes of
 #: one pair of curves closer than about 1/400 of a half are not separated.

@@ -69,7 +69,7 @@ def classify_general(m: Manipulator) -> Classification:
     if n_cusps > 0 and regions.n_ik_max < 4:
         raise UnresolvedError(f"the workspace of {m} could not be resolved (it has cusps but no "
                               "region with four solutions was found)")
-    homotopy = homotopy_class(general_set.curves(m, 721)) if generic and regions.n_ik_max == 4 else None
+    homotopy = homotopy_class(general_set.curve_classes(m)) if generic and regions.n_ik_max == 4 else None
     return Classification.from_parts(m, n_cusps=n_cusps, regions=regions, asp=asp, generic=generic,
                                      homotopy=homotopy, r3=m.r3, alpha2=m.alpha2, alpha3=m.alpha3,
                                      r4=m.r4)

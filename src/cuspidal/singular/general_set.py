@@ -43,7 +43,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from cuspidal.base.numerics import TWO_PI, wrap
-from cuspidal.base.tolerances import GENERAL_AXIS_TOL
+from cuspidal.base.tolerances import GENERAL_AXIS_TOL, GENERAL_WINDING_SAMPLES
 from cuspidal.model.choice import ModelNotAvailable
 from cuspidal.model.dh import cos_sin, general_det_terms, general_fk
 from cuspidal.model.kinematics import Manipulator, check_manipulator
@@ -51,8 +51,8 @@ from cuspidal.model.quartic_roots import to_fmpq
 from cuspidal.singular.offset_arcs import SingularArc, _real_roots, arc_theta3
 from cuspidal.singular.torus_curves import SingularCurve
 
-__all__ = ["GeneralSet", "general_set", "branch_terms", "branch_theta2", "half_point", "halves", "curves", "images",
-           "point_images", "non_smooth_points", "is_generic"]
+__all__ = ["GeneralSet", "general_set", "branch_terms", "branch_theta2", "half_point", "halves",
+           "curve_classes", "curves", "images", "point_images", "non_smooth_points", "is_generic"]
 
 #: The formal degree in ``t`` of ``a, b, c`` (``(1 + t^2)^3`` times a
 #: trigonometric polynomial of degree 3).
@@ -273,6 +273,30 @@ def _loop_polyline(m: Manipulator, sign: float, n: int) -> np.ndarray:
     th3 = np.linspace(-np.pi, np.pi, n)
     g, phi = branch_terms(m, th3)
     return np.column_stack([np.unwrap(phi) + sign * np.arccos(np.clip(g, -1.0, 1.0)), th3])
+
+
+def curve_classes(m: Manipulator) -> list[tuple[int, int]]:
+    """The jumps ``(n2, n3)`` of each curve of :func:`curves`, exactly where a polyline may not be.
+
+    An arc: :attr:`SingularArc.jumps` (``phi`` goes back along the same
+    ``theta3`` on its way back, so only ``psi`` winds).  A loop: ``(w, 1)``
+    with ``w`` the winding of ``(a, b)`` round the origin as ``theta3`` goes
+    round (:data:`~cuspidal.base.tolerances.GENERAL_WINDING_SAMPLES` samples;
+    ``W > 0`` on a loop).  A line: ``(1, 0)``.
+
+    Examples
+    --------
+    >>> curve_classes(Manipulator(2, 1.5, 1))     # the paper's Figure 1: class 2(1,0)
+    [(1, 0), (1, 0)]
+    """
+    s = general_set(m)
+    out = [a.jumps for a in s.arcs]
+    if s.loops:
+        th = np.linspace(-np.pi, np.pi, GENERAL_WINDING_SAMPLES)
+        phi = np.unwrap(branch_terms(m, th)[1])
+        w = int(round((phi[-1] - phi[0]) / TWO_PI))
+        out += [(w, 1), (w, 1)]
+    return out + [(1, 0)] * len(s.lines)
 
 
 def _on_axis2(m: Manipulator, theta3: float) -> bool:

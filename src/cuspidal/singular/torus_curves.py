@@ -112,16 +112,17 @@ def count_jumps(wrapped: np.ndarray) -> tuple[int, int]:
     return (n[0], n[1])
 
 
-def homotopy_class(curves: Iterable[SingularCurve | np.ndarray]) -> str:
+def homotopy_class(curves: Iterable[SingularCurve | np.ndarray | tuple]) -> str:
     """The homotopy class ``n(n2, n3)`` of a set of singular loops (Section 2.4).
 
-    Each loop's jumps are normalised for orientation (first non-zero entry
-    positive).  Loops of different classes are joined by ``+``, e.g.
+    Each loop's jumps (read from its polyline, or given as a tuple ``(n2, n3)``)
+    are normalised for orientation (first non-zero entry positive).  Loops of
+    different classes are joined by ``+``, e.g.
     ``'1(0,0)+2(1,0)'``, as in the paper's list of eight classes.
     """
     counts: dict[tuple[int, int], int] = {}
     for c in curves:
-        j = c.jumps if isinstance(c, SingularCurve) else count_jumps(c)
+        j = c.jumps if isinstance(c, SingularCurve) else tuple(c) if isinstance(c, tuple) else count_jumps(c)
         if j[0] < 0 or (j[0] == 0 and j[1] < 0):
             j = (-j[0], -j[1])
         counts[j] = counts.get(j, 0) + 1
