@@ -7,12 +7,17 @@ import numpy as np
 def torus_image(m, n: int):
     """Images (rho, z) of an (n+1) x (n+1) grid of the torus (theta2, theta3).
 
+    A general 3R (``m.is_general``): ``m.fk`` with ``theta1 = 0``.
+
     With an offset ``r3`` the forward kinematics of the modified-DH chain with
     ``theta1 = 0``: the end point in frame 2 is ``(A, -r3, d4 s3)``, so
     ``x = 1 + A c2 + r3 s2``, ``y = B``, ``z = -A s2 + r3 c2``.
     """
     th = np.linspace(-np.pi, np.pi, n + 1)
     t2, t3 = np.meshgrid(th, th, indexing="ij")
+    if getattr(m, "is_general", False):  # any 3R: the forward kinematics of the DH product
+        p = m.fk(np.stack([np.zeros_like(t2), t2, t3], axis=-1))
+        return np.stack([np.hypot(p[..., 0], p[..., 1]), p[..., 2]], axis=-1)
     A = m.d3 + m.d4 * np.cos(t3)
     B = m.r2 + m.d4 * np.sin(t3)
     r3 = getattr(m, "r3", 0.0)
@@ -514,3 +519,63 @@ def tangency_points(m, n: int = 600) -> list:
         if not any(np.abs(np.angle(np.exp(1j * (x - y)))).max() < 1e-6 for y in found):
             found.append(x)
     return found
+
+
+def newton_count(m, rho: float, z: float, starts: int = 300, seed: int = 0) -> int:
+    """Number of IK solutions at the section point ``(rho, z)`` by Newton's method on
+    the forward kinematics alone, from ``starts`` seeded random configurations.
+
+    Each start runs 60 full Newton steps on ``fk(theta) = (rho, 0, z)`` (steps
+    capped at 0.5 rad); the converged configurations (residual < 1e-11) are
+    wrapped and merged when within 1e-6: the distinct solutions found.
+    """
+    p = np.array([rho, 0.0, z])
+    rng = np.random.default_rng(seed)
+    th = rng.uniform(-np.pi, np.pi, (starts, 3))
+    for _ in range(60):
+        f = m.fk(th) - p
+        J = m.jacobian(th)
+        with np.errstate(all="ignore"):
+            try:
+                d = np.linalg.solve(J, -f[..., None])[..., 0]
+            except np.linalg.LinAlgError:
+                d = np.stack([np.linalg.lstsq(Ji, -fi, rcond=None)[0] for Ji, fi in zip(J, f)])
+        n = np.linalg.norm(d, axis=1, keepdims=True)
+        th = th + d * np.minimum(1.0, 0.5 / np.maximum(n, 1e-300))
+    ok = np.linalg.norm(m.fk(th) - p, axis=1) < 1e-11
+    sols = np.angle(np.exp(1j * th[ok]))
+    distinct: list[np.ndarray] = []
+    for s in sols:
+        if all(np.max(np.abs(np.angle(np.exp(1j * (s - t))))) > 1e-6 for t in distinct):
+            distinct.append(s)
+    return len(distinct)
+
+
+def sign_components(m, n: int = 720) -> int:
+    """Connected components of the sign of ``det J`` on an ``n x n`` periodic grid of the torus.
+
+    For a generic manipulator these are its aspects (two cells of one sign that
+    are side neighbours, across the square's sides too, are one component).
+    """
+    from scipy import ndimage
+
+    th = np.linspace(-np.pi, np.pi, n, endpoint=False) + np.pi / n
+    t2, t3 = np.meshgrid(th, th, indexing="ij")
+    pos = m.det_jacobian(t2, t3) > 0
+    total = 0
+    for mask in (pos, ~pos):
+        lab, k = ndimage.label(mask)
+        parent = list(range(k + 1))
+
+        def find(a):
+            while parent[a] != a:
+                parent[a] = parent[parent[a]]
+                a = parent[a]
+            return a
+
+        for a, b in ((lab[0, :], lab[-1, :]), (lab[:, 0], lab[:, -1])):
+            for x, y in zip(a, b):
+                if x and y:
+                    parent[find(x)] = find(y)
+        total += len({find(x) for x in range(1, k + 1)})
+    return total
