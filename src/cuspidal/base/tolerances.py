@@ -191,6 +191,13 @@ PRECISE_MERGE_DIGITS_FRACTION = 0.5
 #: of the bisection in doubles); the bracket is kept only when the signs at its
 #: ends confirm it, else the whole piece is the bracket.
 PRECISE_SEED_BRACKET = 1e-13
+#: With an offset, a breakpoint in doubles (radians) and its root at raised precision
+#: (:class:`cuspidal.workspace.precise_offset.PreciseOffsetPieces`) differ by at most this.
+PRECISE_BREAKPOINT_MATCH = 1e-9
+#: Beyond this ``|r3|`` (over ``d2``) the offset's sweep is done at raised precision
+#: directly: next to ``D = 0``, ``rho ~ c / |D|`` and an ulp of ``theta3`` moves ``rho``
+#: more than the pieces' gaps (seeded: doubles right at 3e3 in 6 of 6, wrong at 1e4 in 5).
+OFFSET_FLOAT_SWEEP_MAX_R3 = 1e3
 #: Cap of the bracketed (Illinois) iterations of a crossing: each gains at
 #: least a bisection step, and they converge superlinearly in about ten.
 PRECISE_MAX_ITERATIONS = 400

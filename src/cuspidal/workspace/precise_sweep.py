@@ -2,9 +2,11 @@
 
 Where the sweep in doubles fails its own checks (regions thinner than the
 rounding of doubles, next to a separating surface), it is redone at the
-digits of :data:`cuspidal.base.tolerances.PRECISE_DPS`: the pieces of
-:mod:`cuspidal.workspace.float_pieces` with their levels and crossings at raised
-precision (:class:`PrecisePieces`), the arithmetic of the sweep with every
+digits of :data:`cuspidal.base.tolerances.PRECISE_DPS`: the pieces of a
+model with their levels and crossings at raised precision
+(:class:`PreciseCurves`, written once; the paper's family's pieces
+:class:`PrecisePieces`, the offset's in :mod:`cuspidal.workspace.precise_offset`),
+the arithmetic of the sweep with every
 sample counted exactly (:class:`PreciseKernel`), and the certified count of
 the cusps (:func:`certified_cusp_count`).
 """
@@ -28,25 +30,27 @@ from cuspidal.model.ik import exact_n_ik, exact_n_ik_rational
 from cuspidal.model.kinematics import Manipulator
 from cuspidal.workspace.float_pieces import Piece, bisect_crossings
 
-__all__ = ["PrecisePieces", "PreciseKernel", "certified_cusp_count"]
+__all__ = ["PreciseCurves", "PrecisePieces", "PreciseKernel", "certified_cusp_count"]
 
 
+class PreciseCurves:
+    """The pieces of a model's critical curves, their levels and crossings in
+    ``mpmath`` at ``dps`` digits: what the sweep needs at raised precision,
+    written once for every model (:class:`PrecisePieces` for the paper's family,
+    :class:`cuspidal.workspace.precise_offset.PreciseOffsetPieces` with an offset).
 
-class PrecisePieces:
-    """The pieces, their levels and crossings in ``mpmath`` at ``dps`` digits.
-
-    The fallback of :func:`cuspidal.workspace.regions.workspace_regions` where the
-    floating-point sweep fails its own checks (regions thinner than the
-    rounding of doubles, next to a separating surface).  The manipulator is
-    taken exactly (a float is a dyadic rational); the cusps' ``theta`` come
-    from a certified isolation of the real roots of the cusp sextic (flint
-    ``arb``, exact rational coefficients: a real root has an exactly zero
-    imaginary part), the ends of the pieces from closed forms, and a piece
-    meets a level by a bracketed Illinois iteration on its monotone ``|z|``
-    (superlinear, stopped at ``10^(PRECISE_GUARD_DIGITS - dps)``).  The
-    nodes' levels are those of the two spheres of :mod:`cuspidal.features.nodes`, in
-    closed form.
+    A model's subclass gives ``arc(t, k)``, the ``(rho, |z|)`` of branch ``k``
+    at the parameter ``t``, ``pieces`` (:class:`~cuspidal.workspace.float_pieces.Piece`
+    with ``mpf`` ends) and ``n_cusp_breaks``.  The manipulator is taken exactly
+    (a float is a dyadic rational); a piece meets a level by a bracketed
+    Illinois iteration on its monotone ``|z|`` (superlinear, stopped at
+    ``10^(PRECISE_GUARD_DIGITS - dps)``); the nodes' levels are those of the two
+    spheres of :mod:`cuspidal.features.nodes`, in closed form (with an offset,
+    ``z^2 = Z0 + r3^2``).
     """
+
+    pieces: list[Piece]
+    n_cusp_breaks: int
 
     def __init__(self, m: Manipulator, dps: int):
         self.m, self.dps = m, dps
@@ -54,100 +58,32 @@ class PrecisePieces:
         self.ctx.dps = dps
         c = self.ctx
         self.d3, self.d4, self.r2 = (c.mpf(v) for v in m.params)
+        self.r3 = c.mpf(m.r3)
         self.eps = c.mpf(10) ** (PRECISE_GUARD_DIGITS - dps)
-        self.pieces = self._pieces()
 
-    # geometry
-    def arc(self, th2, k: int):
-        """``(rho, |z|)`` of branch ``k`` at ``theta2 = th2`` (no trigonometry of ``theta3``)."""
-        c = self.ctx
-        c2, s2 = c.cos_sin(th2)
-        u, v = 1 + self.d3 * c2, self.r2 * c2
-        n = c.sqrt(u * u + v * v)
-        sg = 1 if k == 0 else -1
-        A = self.d3 + self.d4 * sg * u / n
-        B = self.r2 + self.d4 * sg * v / n
-        return c.sqrt((1 + A * c2) ** 2 + B * B), abs(A * s2)
+    def arc(self, t, k: int):
+        """``(rho, |z|)`` of branch ``k`` at the parameter ``t`` (the model's)."""
+        raise NotImplementedError  # pragma: no cover - every model's subclass has it
 
-    def _branch_of(self, th2, c3, s3) -> int:
-        """The F2 branch through ``(theta2, theta3)`` given by ``(cos, sin) theta3``."""
-        c2 = self.ctx.cos(th2)
-        u, v = 1 + self.d3 * c2, self.r2 * c2
-        return 0 if u * c3 + v * s3 > 0 else 1
-
-    def _cusp_breaks(self):
-        """``(theta2, branch)`` of the cusps with ``theta2 in [0, pi]``."""
-        q = [flint.fmpq(*float(v).as_integer_ratio()) for v in self.m.params]
-        d3, d4, r2 = q
-        r22 = r2 * r2
-        co = [r2 * (d4 * (r22 + 1) - d3), 6 * d3 * d4 * r22,
-              12 * d3 * d3 * d4 * r2 - 3 * d3 * r2 - 3 * d4 * r2 * r22 - 3 * d4 * r2,
-              8 * d3**3 * d4 - 12 * d3 * d4 * r22 - 8 * d3 * d4,
-              -12 * d3 * d3 * d4 * r2 - 3 * d3 * r2 + 3 * d4 * r2 * r22 + 3 * d4 * r2,
-              6 * d3 * d4 * r22, -r2 * (d3 + d4 * r22 + d4)]
-        c = self.ctx
-        cs = []  # (cos theta3, sin theta3) of the real roots
-        if co[0] == 0:
-            cs.append((c.mpf(-1), c.mpf(0)))
-        poly = flint.fmpq_poly(co[::-1]).numer()
+    def real_roots(self, poly: flint.fmpq_poly) -> list:
+        """The real roots ``(t, multiplicity)`` of an exact polynomial as ``mpf`` at
+        ``dps`` digits: arb's certified isolation (a real root has an exactly
+        zero imaginary part), at about ``dps`` digits plus a guard."""
+        p = poly.numer()
+        if p.degree() <= 0:
+            return []
         old = flint.ctx.prec
         flint.ctx.prec = int(3.33 * self.dps) + 32
         try:
-            roots = poly.complex_roots() if poly.degree() > 0 else []
+            roots = p.complex_roots()
         finally:
             flint.ctx.prec = old
-        for r, _ in roots:
+        out = []
+        for r, mult in roots:
             if r.imag == 0:
                 man, ex = r.real.mid().man_exp()
-                t = c.ldexp(c.mpf(int(man)), int(ex))
-                cs.append(((1 - t * t) / (1 + t * t), 2 * t / (1 + t * t)))
-        out = []
-        for c3, s3 in cs:
-            D = self.d3 * s3 - self.r2 * c3
-            if D == 0:
-                continue
-            c2 = -s3 / D
-            A = self.d3 + self.d4 * c3
-            if abs(c2) < 1 and A * A * (1 - c2 * c2) > 0:
-                th2 = c.acos(c2)
-                out.append((th2, self._branch_of(th2, c3, s3)))
-        return out
-
-    def _a_zero_breaks(self):
-        """``(theta2, branch)`` where an F1 line meets F2 (``A = 0``)."""
-        c = self.ctx
-        if not self.d4 > self.d3:
-            return []
-        c3 = -self.d3 / self.d4
-        out = []
-        for s3 in (c.sqrt(1 - c3 * c3), -c.sqrt(1 - c3 * c3)):
-            den = self.r2 * c3 - self.d3 * s3
-            if den == 0:
-                continue
-            c2 = s3 / den
-            if abs(c2) <= 1:
-                th2 = c.acos(c2)
-                out.append((th2, self._branch_of(th2, c3, s3)))
-        return out
-
-    def _pieces(self) -> list[Piece]:
-        c = self.ctx
-        bps = [[c.mpf(0), c.pi / 2, c.pi], [c.mpf(0), c.pi / 2, c.pi]]
-        cusps = self._cusp_breaks()
-        self.n_cusp_breaks = len(cusps)
-        for th2, k in cusps + self._a_zero_breaks():
-            bps[k].append(min(max(th2, c.mpf(0)), c.pi))
-        pieces = []
-        for k, bp in enumerate(bps):
-            bp = sorted(bp)
-            keep = [bp[0]]
-            for v in bp[1:]:
-                if v - keep[-1] > self.eps:
-                    keep.append(v)
-            zs = [self.arc(v, k)[1] for v in keep]
-            for i in range(len(keep) - 1):
-                pieces.append(Piece(k, keep[i], keep[i + 1], zs[i], zs[i + 1]))
-        return pieces
+                out.append((self.ctx.ldexp(self.ctx.mpf(int(man)), int(ex)), int(mult)))
+        return sorted(out, key=lambda tm: tm[0])
 
     def node_levels(self) -> list:
         """``z >= 0`` of the points with two double roots on the spheres of
@@ -155,13 +91,13 @@ class PrecisePieces:
         c = self.ctx
         d3, d4, r2 = self.d3, self.d4, self.r2
         out = []
-        for R in node_spheres(d3, d4, r2, c.sqrt):
-            _, num, den = node_equation(d3, d4, r2, R)
-            if R <= 0 or den == 0:
+        for R0 in node_spheres(d3, d4, r2, c.sqrt):
+            _, num, den = node_equation(d3, d4, r2, R0)
+            if den == 0:
                 continue
-            Z = num / den
-            if 0 < Z < R:
-                out.append(c.sqrt(Z))
+            Z0 = num / den  # the paper's quartic; the offset's node has z^2 = Z0 + r3^2
+            if 0 < Z0 + self.r3 * self.r3 and Z0 < R0:
+                out.append(c.sqrt(Z0 + self.r3 * self.r3))
         return out
 
     def _float_seeds(self, pieces: list[Piece], levels) -> np.ndarray:
@@ -255,6 +191,103 @@ class PrecisePieces:
         return out
 
 
+class PrecisePieces(PreciseCurves):
+    """The pieces of the paper's family ``r3 = 0`` at ``dps`` digits (:class:`PreciseCurves`).
+
+    The fallback of :func:`cuspidal.workspace.regions.workspace_regions` where the
+    floating-point sweep fails its own checks (regions thinner than the
+    rounding of doubles, next to a separating surface).  The cusps' ``theta``
+    come from a certified isolation of the real roots of the cusp sextic (flint
+    ``arb``, exact rational coefficients: a real root has an exactly zero
+    imaginary part), the ends of the pieces from closed forms.
+    """
+
+    def __init__(self, m: Manipulator, dps: int):
+        super().__init__(m, dps)
+        self.pieces = self._pieces()
+
+    def arc(self, th2, k: int):
+        """``(rho, |z|)`` of branch ``k`` at ``theta2 = th2`` (no trigonometry of ``theta3``)."""
+        c = self.ctx
+        c2, s2 = c.cos_sin(th2)
+        u, v = 1 + self.d3 * c2, self.r2 * c2
+        n = c.sqrt(u * u + v * v)
+        sg = 1 if k == 0 else -1
+        A = self.d3 + self.d4 * sg * u / n
+        B = self.r2 + self.d4 * sg * v / n
+        return c.sqrt((1 + A * c2) ** 2 + B * B), abs(A * s2)
+
+    def _branch_of(self, th2, c3, s3) -> int:
+        """The F2 branch through ``(theta2, theta3)`` given by ``(cos, sin) theta3``."""
+        c2 = self.ctx.cos(th2)
+        u, v = 1 + self.d3 * c2, self.r2 * c2
+        return 0 if u * c3 + v * s3 > 0 else 1
+
+    def _cusp_breaks(self):
+        """``(theta2, branch)`` of the cusps with ``theta2 in [0, pi]``."""
+        q = [flint.fmpq(*float(v).as_integer_ratio()) for v in self.m.params]
+        d3, d4, r2 = q
+        r22 = r2 * r2
+        co = [r2 * (d4 * (r22 + 1) - d3), 6 * d3 * d4 * r22,
+              12 * d3 * d3 * d4 * r2 - 3 * d3 * r2 - 3 * d4 * r2 * r22 - 3 * d4 * r2,
+              8 * d3**3 * d4 - 12 * d3 * d4 * r22 - 8 * d3 * d4,
+              -12 * d3 * d3 * d4 * r2 - 3 * d3 * r2 + 3 * d4 * r2 * r22 + 3 * d4 * r2,
+              6 * d3 * d4 * r22, -r2 * (d3 + d4 * r22 + d4)]
+        c = self.ctx
+        cs = []  # (cos theta3, sin theta3) of the real roots
+        if co[0] == 0:
+            cs.append((c.mpf(-1), c.mpf(0)))
+        for t, _ in self.real_roots(flint.fmpq_poly(co[::-1])):
+            cs.append(((1 - t * t) / (1 + t * t), 2 * t / (1 + t * t)))
+        out = []
+        for c3, s3 in cs:
+            D = self.d3 * s3 - self.r2 * c3
+            if D == 0:
+                continue
+            c2 = -s3 / D
+            A = self.d3 + self.d4 * c3
+            if abs(c2) < 1 and A * A * (1 - c2 * c2) > 0:
+                th2 = c.acos(c2)
+                out.append((th2, self._branch_of(th2, c3, s3)))
+        return out
+
+    def _a_zero_breaks(self):
+        """``(theta2, branch)`` where an F1 line meets F2 (``A = 0``)."""
+        c = self.ctx
+        if not self.d4 > self.d3:
+            return []
+        c3 = -self.d3 / self.d4
+        out = []
+        for s3 in (c.sqrt(1 - c3 * c3), -c.sqrt(1 - c3 * c3)):
+            den = self.r2 * c3 - self.d3 * s3
+            if den == 0:
+                continue
+            c2 = s3 / den
+            if abs(c2) <= 1:
+                th2 = c.acos(c2)
+                out.append((th2, self._branch_of(th2, c3, s3)))
+        return out
+
+    def _pieces(self) -> list[Piece]:
+        c = self.ctx
+        bps = [[c.mpf(0), c.pi / 2, c.pi], [c.mpf(0), c.pi / 2, c.pi]]
+        cusps = self._cusp_breaks()
+        self.n_cusp_breaks = len(cusps)
+        for th2, k in cusps + self._a_zero_breaks():
+            bps[k].append(min(max(th2, c.mpf(0)), c.pi))
+        pieces = []
+        for k, bp in enumerate(bps):
+            bp = sorted(bp)
+            keep = [bp[0]]
+            for v in bp[1:]:
+                if v - keep[-1] > self.eps:
+                    keep.append(v)
+            zs = [self.arc(v, k)[1] for v in keep]
+            for i in range(len(keep) - 1):
+                pieces.append(Piece(k, keep[i], keep[i + 1], zs[i], zs[i + 1]))
+        return pieces
+
+
 def certified_cusp_count(m: Manipulator, dps: int = PRECISE_DPS[0]) -> int:
     """The number of cusps of the section, certified: the real roots of the cusp
     sextic isolated exactly (flint ``arb``, exact rational coefficients) and
@@ -269,14 +302,15 @@ def certified_cusp_count(m: Manipulator, dps: int = PRECISE_DPS[0]) -> int:
 
 
 class PreciseKernel:
-    """The same sweep at ``dps`` digits (:class:`cuspidal.workspace.precise_sweep.PrecisePieces`),
+    """The same sweep at ``dps`` digits on the pieces ``curves(m, dps)`` of the
+    model (a :class:`PreciseCurves`: :class:`PrecisePieces` for the paper's family),
     every sample counted exactly (:func:`cuspidal.model.ik.exact_n_ik_rational`)."""
 
     precise = True  # levels and samples are mpmath numbers, not doubles
 
-    def __init__(self, m: Manipulator, dps: int):
+    def __init__(self, m: Manipulator, dps: int, curves=PrecisePieces):
         self.m = m
-        self.geo = PrecisePieces(m, dps)
+        self.geo = curves(m, dps)
         self.pieces = self.geo.pieces
         self.has_cusps = self.geo.n_cusp_breaks > 0
         self.max_sweeps = MAX_SWEEPS

@@ -23,6 +23,7 @@ from cuspidal.base.tolerances import (
     EVENT_MERGE_TOL,
     FLOAT_MAX_SWEEPS,
     LEVEL_TOL,
+    OFFSET_FLOAT_SWEEP_MAX_R3,
     PRECISE_DPS,
 )
 from cuspidal.base.validation import check_supported
@@ -40,7 +41,8 @@ from cuspidal.workspace.float_pieces import (
     swap_levels,
 )
 from cuspidal.workspace.offset_crossings import crossing_levels
-from cuspidal.workspace.precise_sweep import PreciseKernel
+from cuspidal.workspace.precise_offset import PreciseOffsetPieces
+from cuspidal.workspace.precise_sweep import PreciseCurves, PreciseKernel, PrecisePieces
 from cuspidal.workspace.region_sweep import Region, _sweep_regions
 
 __all__ = ["Regions", "workspace_regions"]
@@ -184,7 +186,11 @@ def workspace_regions(m: Manipulator) -> Regions:
     isolation of the sextic's real roots, the levels of the pieces' ends and
     of the nodes in closed form, the crossings by a bracketed iteration, and
     every sample counted exactly (:func:`cuspidal.model.ik.exact_n_ik_rational`).
-    That route takes about 0.1 to 0.4 s.
+    That route takes about 0.1 to 0.4 s.  With an offset the same route runs on
+    :class:`cuspidal.workspace.precise_offset.PreciseOffsetPieces` (about 0.2 to
+    1.5 s), and is taken directly beyond ``|r3| =``
+    :data:`~cuspidal.base.tolerances.OFFSET_FLOAT_SWEEP_MAX_R3`, where doubles
+    cannot order the pieces.
 
     Examples
     --------
@@ -204,18 +210,19 @@ def workspace_regions(m: Manipulator) -> Regions:
     for name in ("d3", "d4", "r2"):
         check_supported(name, getattr(m, name))
     nodes = node_points(m)
-    node_levels = [abs(float(z)) for z in nodes.z]
     model = MODELS[model_of(m)]
-    node_levels += model.crossing_levels(m)
     try:
+        if not model.float_ok(m):
+            raise RuntimeError(f"the sweep of {m} in doubles is not trusted (ill-conditioned)")
+        node_levels = [abs(float(z)) for z in nodes.z] + model.crossing_levels(m)
         regions, levels = _sweep_regions(m, _FloatKernel(m), node_levels)
     except RuntimeError as exc:
-        if not model.precise:
+        if model.precise is None:
             raise
         # the certified route: the same sweep at raised precision, samples counted exactly
         problem = str(exc)
         for dps in PRECISE_DPS:
-            kern = PreciseKernel(m, dps)
+            kern = PreciseKernel(m, dps, model.precise)
             try:
                 regions, levels = _sweep_regions(m, kern, kern.geo.node_levels())
                 break
@@ -231,11 +238,14 @@ def workspace_regions(m: Manipulator) -> Regions:
 class SweepModel:
     """What a model provides to the sweep beyond its pieces: the levels where two
     pieces cross that are not nodes found by :func:`cuspidal.features.nodes.node_points`,
-    and whether the raised-precision route (:mod:`cuspidal.workspace.precise_sweep`)
-    is written for it."""
+    its pieces at raised precision (a :class:`cuspidal.workspace.precise_sweep.PreciseCurves`
+    taking ``(m, dps)``, for the route of :mod:`cuspidal.workspace.precise_sweep`), or None,
+    and whether the sweep in doubles is trusted for ``m`` (else the raised precision
+    is taken directly)."""
 
     crossing_levels: Callable[[Manipulator], list[float]]
-    precise: bool
+    precise: Callable[[Manipulator, int], PreciseCurves] | None
+    float_ok: Callable[[Manipulator], bool]
 
 
 def _no_levels(m: Manipulator) -> list[float]:
@@ -244,10 +254,21 @@ def _no_levels(m: Manipulator) -> list[float]:
     return []
 
 
+def _always(m: Manipulator) -> bool:
+    """The sweep in doubles is trusted (its own checks decide)."""
+    del m
+    return True
+
+
+def _offset_float_ok(m: Manipulator) -> bool:
+    """Doubles are trusted up to ``|r3| = OFFSET_FLOAT_SWEEP_MAX_R3`` (see there)."""
+    return abs(m.r3) <= OFFSET_FLOAT_SWEEP_MAX_R3
+
+
 #: The sweep's part of each model of the library.  With an offset the pieces'
-#: crossings are found directly (:func:`cuspidal.workspace.offset_crossings.crossing_levels`);
-#: the raised-precision route is written for ``r3 = 0`` only.
+#: crossings are found directly (:func:`cuspidal.workspace.offset_crossings.crossing_levels`),
+#: and beyond ``|r3| = OFFSET_FLOAT_SWEEP_MAX_R3`` the raised precision is taken directly.
 MODELS: dict[Model, SweepModel] = ModelTable("the workspace regions", {
-    Model.FAMILY: SweepModel(_no_levels, precise=True),
-    Model.OFFSET: SweepModel(crossing_levels, precise=False),
+    Model.FAMILY: SweepModel(_no_levels, PrecisePieces, _always),
+    Model.OFFSET: SweepModel(crossing_levels, PreciseOffsetPieces, _offset_float_ok),
 })
