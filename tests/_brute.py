@@ -345,6 +345,53 @@ def offset_cusp_reversals_near_line(m, delta) -> int:
     return _reversals_of(m, c3, s3, A, m.r2 + m.d4 * s3, D)
 
 
+def offset_cusp_reversals_shifted(m, n: int = 400_001, graded: int = 200_000) -> int:
+    """:func:`offset_cusp_reversals` in the coordinates ``(R0, Z0) = (R - r3^2, z^2 - r3^2)``
+    of the quartic of ``r3 = 0`` (the offset's quartic at ``(R, Z)`` is the
+    family's at ``(R0, Z0)``): on the singular set ``z^2 = r3^2 + A^2 (1 - s3^2 / D^2)``
+    and ``rho^2 = (1 - A s3 / D)^2 + B^2``, so ``Z0 = A^2 (1 - s3^2 / D^2)`` and
+    ``R0 = rho^2 + Z0`` do not contain ``r3`` (only the domain ``Z0 >= -r3^2`` does):
+    no cancellation of ``z^2 - r3^2`` at large ``|r3|``, where the section is a
+    shell of radius ``|r3|``.  The scan is in ``delta = theta3 - theta_D``
+    (``D = h sin delta``, ``h = hypot(d3, r2)``, without cancellation next to
+    ``D = 0``, where large ``|r3|`` reveals the curve over a very narrow
+    ``theta3``-interval), uniform (``n``) and graded from ``1e-14`` towards both
+    zeros of ``D`` (``graded`` each side).  ``(rho, z) -> (R0, Z0)`` is a
+    diffeomorphism of the open quarter plane, so the reversals away from
+    ``rho = 0`` (``rho^2 > 1e-6 (1 + d3 + d4 + r2)^2``, not relative to the
+    largest ``rho``, about ``|r3|``) are the cusps; twice that (the mirror half)."""
+    h = float(np.hypot(m.d3, m.r2))
+    cD, sD = m.d3 / h, m.r2 / h
+    off = np.geomspace(1e-14, 0.5, graded)
+    e = np.unique(np.concatenate([np.linspace(-np.pi / 2, np.pi / 2, n // 2), -off, off]))
+    # delta = e (near 0) then delta = pi + e (near pi): the whole circle, in order
+    sd = np.concatenate([np.sin(e), -np.sin(e)])
+    cd = np.concatenate([np.cos(e), -np.cos(e)])
+    c3, s3 = cD * cd - sD * sd, sD * cd + cD * sd
+    A, B = m.d3 + m.d4 * c3, m.r2 + m.d4 * s3
+    D = h * sd
+    with np.errstate(divide="ignore", invalid="ignore"):
+        q = s3 / D
+        Z0 = A * A * (1.0 - q * q)
+        rho2 = (1.0 - A * q) ** 2 + B * B
+    ok = np.isfinite(Z0) & (Z0 >= -m.r3 * m.r3)
+    R0 = rho2 + Z0
+    n = len(sd)
+    total = 0
+    idx = np.flatnonzero(ok)
+    runs = np.split(idx, np.flatnonzero(np.diff(idx) > 1) + 1)
+    if len(runs) > 1 and runs[0][0] == 0 and runs[-1][-1] == n - 1:
+        runs = [np.concatenate([runs[-1], runs[0][1:]])] + runs[1:-1]
+    for r in runs:
+        if len(r) < 3:
+            continue
+        vel = np.stack([np.diff(R0[r]), np.diff(Z0[r])], 1)
+        rev = np.flatnonzero(np.sum(vel[1:] * vel[:-1], 1) < 0) + 1
+        # away from rho = 0 on the scale of the arm without r3 (the shell's radius is |r3|)
+        total += int(np.sum(rho2[r][rev] > 1e-6 * (1.0 + m.d3 + m.d4 + m.r2) ** 2))
+    return 2 * total
+
+
 def _reversals_of(m, c3, s3, A, B, D) -> int:
     """The reversals of the upper-half critical image over a scan given by its trigonometry."""
     n = len(c3)

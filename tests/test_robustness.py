@@ -356,7 +356,12 @@ from cuspidal.workspace.offset_degeneracy import (  # noqa: E402
     NODES_MERGE,
 )
 
-from ._brute import mp_count_ik, offset_cusp_reversals, offset_cusp_reversals_near_line  # noqa: E402
+from ._brute import (  # noqa: E402
+    mp_count_ik,
+    offset_cusp_reversals,
+    offset_cusp_reversals_near_line,
+    offset_cusp_reversals_shifted,
+)
 
 #: The relative distances from an event at which the offset scan draws points.
 OFFSET_DISTANCES = (0.0, 1e-9, 1e-7, 1e-5, 1e-3)
@@ -445,7 +450,8 @@ def _check_answer(c, sides=None) -> str | None:
     itself may be those of either side, as at ``r3 = 0``.  None if they agree."""
     m = Manipulator(c.d3, c.d4, c.r2, r3=c.r3)
     if c.n_cusps != offset_cusp_reversals(m):
-        want = _reversals(m)
+        # at large |r3| the scan in (R0, Z0) = (R - r3^2, z^2 - r3^2), which does not cancel
+        want = offset_cusp_reversals_shifted(m) if abs(m.r3) > 10.0 else _reversals(m)
         if want not in {c.n_cusps} | ({x.n_cusps for x in sides} if sides else set()):
             return f"cusps {c.n_cusps} != {want} (reversals)"
     regions = workspace_regions(m)

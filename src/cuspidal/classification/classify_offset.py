@@ -13,7 +13,7 @@ from fractions import Fraction
 
 import numpy as np
 
-from cuspidal.base.tolerances import SIDE_DISTANCES
+from cuspidal.base.tolerances import PRECISE_DPS, SIDE_DISTANCES
 from cuspidal.base.validation import SUPPORTED_MAX, SUPPORTED_MIN
 from cuspidal.classification.degeneracy import classify_sides
 from cuspidal.classification.result import Classification, UnresolvedError
@@ -33,6 +33,7 @@ from cuspidal.workspace.offset_degeneracy import (
     offset_events,
 )
 from cuspidal.workspace.offset_pieces import fold_merge_normal
+from cuspidal.workspace.precise_offset import PreciseOffsetPieces
 from cuspidal.workspace.regions import workspace_regions
 
 __all__ = ["check_offset_supported", "OFFSET_SIDES_NOTE", "classify_offset", "offset_sides"]
@@ -106,6 +107,8 @@ def _classify_offset_point(m: Manipulator) -> tuple[Classification, tuple[str, .
         regions = workspace_regions(m)
     except RuntimeError as exc:  # a consistency check of the crossings or of the sweep failed
         _unresolved_offset(m, str(exc), events)
+    if regions.precise:  # doubles could not resolve the section: nor, perhaps, its cusps
+        n_cusps = PreciseOffsetPieces(m, PRECISE_DPS[0]).n_cusps()
     if n_cusps > 0 and regions.n_ik_max < 4:
         _unresolved_offset(m, "it has cusps but no region with four solutions was found", events)
     homotopy = homotopy_class(singular_curves(m)) if generic and regions.n_ik_max == 4 else None

@@ -39,6 +39,7 @@ import numpy as np
 from cuspidal.base.tolerances import (
     DEGENERACY_TOL,
     OFFSET_CUSP_LEVEL_TOL,
+    OFFSET_FLOAT_SWEEP_MAX_R3,
     OFFSET_MERGE_TOL,
 )
 from cuspidal.features.cusps import cusp_points
@@ -62,6 +63,27 @@ def _line_distance(m: Manipulator) -> float:
     """Normalised distance ``|p| / |grad p|`` to ``p = d4^2 - d3^2 - r2^2 = 0``."""
     p = m.d4 * m.d4 - m.d3 * m.d3 - m.r2 * m.r2
     return abs(p) / (2.0 * float(np.sqrt(m.d3 * m.d3 + m.d4 * m.d4 + m.r2 * m.r2)))
+
+
+def _measured(m: Manipulator, P: np.ndarray, height: float) -> tuple[np.ndarray, float]:
+    """Points ``(rho, z)`` in the coordinates where their events are measured, and the scale.
+
+    Up to ``|r3| = OFFSET_FLOAT_SWEEP_MAX_R3``: the section itself, relative to its
+    height.  Beyond it the section is a shell of radius ``|r3|`` in which the
+    critical curves' features are ``1 / |r3|`` apart in ``(rho, z)`` without being
+    near an event (the images of the folds next to ``D = 0`` lie at ``rho ~ |r3 -+ 1|
+    + B^2 / 2|r3|``): they are measured in ``(R0, Z0) = (rho^2 + z^2 - r3^2, z^2 -
+    r3^2)``, the coordinates of the quartic of ``r3 = 0`` (the offset's quartic at
+    ``(R, Z)`` is the family's at ``(R0, Z0)``), where the critical curves do not
+    depend on ``r3`` (``Z0 = A^2 (1 - s3^2 / D^2)``), relative to the arm's size
+    ``(1 + d3 + d4 + r2)^2``.
+    """
+    if abs(m.r3) <= OFFSET_FLOAT_SWEEP_MAX_R3:
+        return P, height
+    rho, z = P[:, 0], P[:, 1]
+    a = abs(m.r3)
+    Z0 = (z - a) * (z + a)
+    return np.column_stack([rho * rho + Z0, Z0]), (1.0 + m.d3 + m.d4 + m.r2) ** 2
 
 
 def _close_pairs(P: np.ndarray, tol: float) -> bool:
@@ -106,11 +128,14 @@ def offset_events(m: Manipulator) -> tuple[str, ...]:
     # a node on z = 0: two curves cross the axis at one point, i.e. the images of
     # two folds coincide (a node just above the axis is also looked at)
     ends = np.array([e for lo_hi in arcs(m) for e in lo_hi])
-    axis_rho = section_point(m, ends)[0][:, None]
-    near_axis = _close_pairs(axis_rho, DEGENERACY_TOL * height)
-    if near_axis or (len(nodes) and float(np.min(nodes[:, 1])) < DEGENERACY_TOL * height):
+    rho_ends = section_point(m, ends)[0]
+    axis, scale = _measured(m, np.column_stack([rho_ends, np.zeros_like(rho_ends)]), height)
+    near_axis = _close_pairs(axis, DEGENERACY_TOL * scale)
+    node_pts, _ = _measured(m, nodes, height) if len(nodes) else (nodes, scale)
+    off_axis = node_pts[:, 1] - axis[0, 1] if len(nodes) else node_pts[:, 1]  # Z0 + r3^2 = z^2
+    if near_axis or (len(nodes) and float(np.min(off_axis)) < DEGENERACY_TOL * scale):
         out.append(NODE_ON_AXIS)
-    if _close_pairs(nodes, OFFSET_MERGE_TOL * height):
+    if _close_pairs(node_pts, OFFSET_MERGE_TOL * scale):
         out.append(NODES_MERGE)
     cp = cusp_points(m)
     upper = cp.points[:, 1] >= 0.0 if len(cp) else np.zeros(0, dtype=bool)
@@ -128,8 +153,10 @@ def offset_events(m: Manipulator) -> tuple[str, ...]:
     which = [(c, p) for c, (_, z_c) in enumerate(cusps) for p in pieces
              if p.zlo + eps < z_c < p.zhi - eps]
     if which:
-        r = level_crossings(m, [p for _, p in which], np.array([cusps[c, 1] for c, _ in which]))
-        gap = np.abs(r - np.array([cusps[c, 0] for c, _ in which]))
-        if np.any(gap < DEGENERACY_TOL * height):
+        z_c = np.array([cusps[c, 1] for c, _ in which])
+        r = level_crossings(m, [p for _, p in which], z_c)
+        a, _ = _measured(m, np.column_stack([r, z_c]), height)
+        b, _ = _measured(m, np.column_stack([[cusps[c, 0] for c, _ in which], z_c]), height)
+        if np.any(np.abs(a[:, 0] - b[:, 0]) < DEGENERACY_TOL * scale):
             out.append(CUSP_ON_CURVE)
     return tuple(out)

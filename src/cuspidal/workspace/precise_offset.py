@@ -18,7 +18,6 @@ points of ``E``) isolated again at ``dps`` digits, or a closed form (``s3 = 0``,
 from __future__ import annotations
 
 from cuspidal.base.tolerances import PRECISE_BREAKPOINT_MATCH
-from cuspidal.features.cusps import count_cusps
 from cuspidal.model.kinematics import Manipulator
 from cuspidal.singular.offset import _turning_poly, arc_breakpoints
 from cuspidal.singular.offset_arcs import _fold_poly
@@ -55,8 +54,25 @@ class PreciseOffsetPieces(PreciseCurves):
     def __init__(self, m: Manipulator, dps: int):
         require_offset(m)
         super().__init__(m, dps)
-        self.n_cusp_breaks = int(count_cusps(m.d3, m.d4, m.r2, m.r3))
+        self.n_cusp_breaks = self.n_cusps()
         self.pieces = self._pieces()
+
+    def n_cusps(self) -> int:
+        """The number of cusps, certified: the real roots of the cusp sextic isolated
+        exactly (:meth:`~cuspidal.workspace.precise_sweep.PreciseCurves.sextic_cos_sin`)
+        that are admissible in the offset chart, ``|g| < 1``, i.e. ``F > 0``
+        (:func:`cuspidal.features.offset_cusps` in doubles), decided at ``dps``
+        digits; two cusps ``(rho, +-z)`` per root.  A double root (two cusps
+        merging) is one root.
+
+        >>> PreciseOffsetPieces(Manipulator(0.75, 0.85, 0.52, r3=1.0), 40).n_cusps()
+        4
+        """
+        out = 0
+        for c3, s3 in self.sextic_cos_sin():
+            A, D = self.d3 + self.d4 * c3, self.d3 * s3 - self.r2 * c3
+            out += 2 * int(D != 0 and _fold(self, s3, A, D) > 0)
+        return out
 
     def arc(self, th3, k: int):
         """``(rho, |z|)`` of the upper-half critical point above ``theta3 = th3``

@@ -85,6 +85,23 @@ class PreciseCurves:
                 out.append((self.ctx.ldexp(self.ctx.mpf(int(man)), int(ex)), int(mult)))
         return sorted(out, key=lambda tm: tm[0])
 
+    def sextic_cos_sin(self) -> list:
+        """``(cos, sin) theta3`` of the distinct real roots of the cusp sextic (the
+        same for every ``r3``), from its exact rational coefficients (:meth:`real_roots`;
+        a zero leading coefficient is the root ``theta3 = pi``)."""
+        q = [flint.fmpq(*float(v).as_integer_ratio()) for v in self.m.params]
+        d3, d4, r2 = q
+        r22 = r2 * r2
+        co = [r2 * (d4 * (r22 + 1) - d3), 6 * d3 * d4 * r22,
+              12 * d3 * d3 * d4 * r2 - 3 * d3 * r2 - 3 * d4 * r2 * r22 - 3 * d4 * r2,
+              8 * d3**3 * d4 - 12 * d3 * d4 * r22 - 8 * d3 * d4,
+              -12 * d3 * d3 * d4 * r2 - 3 * d3 * r2 + 3 * d4 * r2 * r22 + 3 * d4 * r2,
+              6 * d3 * d4 * r22, -r2 * (d3 + d4 * r22 + d4)]
+        cs = [(self.ctx.mpf(-1), self.ctx.mpf(0))] if co[0] == 0 else []
+        for t, _ in self.real_roots(flint.fmpq_poly(co[::-1])):
+            cs.append(((1 - t * t) / (1 + t * t), 2 * t / (1 + t * t)))
+        return cs
+
     def node_levels(self) -> list:
         """``z >= 0`` of the points with two double roots on the spheres of
         :mod:`cuspidal.features.nodes` (a level that is no node only adds a slab)."""
@@ -225,20 +242,8 @@ class PrecisePieces(PreciseCurves):
 
     def _cusp_breaks(self):
         """``(theta2, branch)`` of the cusps with ``theta2 in [0, pi]``."""
-        q = [flint.fmpq(*float(v).as_integer_ratio()) for v in self.m.params]
-        d3, d4, r2 = q
-        r22 = r2 * r2
-        co = [r2 * (d4 * (r22 + 1) - d3), 6 * d3 * d4 * r22,
-              12 * d3 * d3 * d4 * r2 - 3 * d3 * r2 - 3 * d4 * r2 * r22 - 3 * d4 * r2,
-              8 * d3**3 * d4 - 12 * d3 * d4 * r22 - 8 * d3 * d4,
-              -12 * d3 * d3 * d4 * r2 - 3 * d3 * r2 + 3 * d4 * r2 * r22 + 3 * d4 * r2,
-              6 * d3 * d4 * r22, -r2 * (d3 + d4 * r22 + d4)]
         c = self.ctx
-        cs = []  # (cos theta3, sin theta3) of the real roots
-        if co[0] == 0:
-            cs.append((c.mpf(-1), c.mpf(0)))
-        for t, _ in self.real_roots(flint.fmpq_poly(co[::-1])):
-            cs.append(((1 - t * t) / (1 + t * t), 2 * t / (1 + t * t)))
+        cs = self.sextic_cos_sin()
         out = []
         for c3, s3 in cs:
             D = self.d3 * s3 - self.r2 * c3

@@ -66,6 +66,9 @@ class Regions:
     regions: tuple[Region, ...]
     levels: np.ndarray = field(repr=False)
     nodes: CuspPoints = field(repr=False)
+    #: Whether the raised-precision route found them (the sweep in doubles failed
+    #: its checks or is not trusted).
+    precise: bool = field(default=False, repr=False, compare=False)
 
     @property
     def n_regions(self) -> int:
@@ -216,9 +219,11 @@ def workspace_regions(m: Manipulator) -> Regions:
             raise RuntimeError(f"the sweep of {m} in doubles is not trusted (ill-conditioned)")
         node_levels = [abs(float(z)) for z in nodes.z] + model.crossing_levels(m)
         regions, levels = _sweep_regions(m, _FloatKernel(m), node_levels)
+        precise = False
     except RuntimeError as exc:
         if model.precise is None:
             raise
+        precise = True
         # the certified route: the same sweep at raised precision, samples counted exactly
         problem = str(exc)
         for dps in PRECISE_DPS:
@@ -231,7 +236,7 @@ def workspace_regions(m: Manipulator) -> Regions:
         else:
             raise RuntimeError(problem) from None
     regions.sort(key=lambda r: (r.bounded, r.n_ik, r.sample))  # the outside first
-    return Regions(tuple(regions), levels, nodes)
+    return Regions(tuple(regions), levels, nodes, precise)
 
 
 @dataclass(frozen=True)
