@@ -40,7 +40,8 @@ def _precise(m: Manipulator, dps: int = 40):
     return _sweep_regions(m, kern, kern.geo.node_levels())[0]
 
 
-@pytest.mark.parametrize("m", _draws(1, 8))
+@pytest.mark.parametrize("m", _draws(1, 3) + [pytest.param(m, marks=pytest.mark.slow)
+                                               for m in _draws(2, 5)])
 def test_pieces_are_those_in_doubles(m):
     """The same pieces as :func:`monotone_pieces` (one arc, ends within 1e-12, heights within 1e-9)."""
     fl, pr = monotone_pieces(m), PreciseOffsetPieces(m, 40).pieces
@@ -52,6 +53,7 @@ def test_pieces_are_those_in_doubles(m):
                                    atol=1e-9 * max(1.0, p.zhi))
 
 
+@pytest.mark.slow
 def test_regions_agree_with_the_sweep_in_doubles():
     """Where doubles resolve the section (|r3| in (0.1, 10), seeded), the raised
     precision finds the same regions: counts, boundedness, symmetry."""
@@ -67,7 +69,8 @@ def test_regions_agree_with_the_sweep_in_doubles():
     assert tried >= 8
 
 
-@pytest.mark.parametrize("m", _draws(3, 6, (-1.5, 0.5)) + _draws(4, 4, (4.0, 5.0)))
+@pytest.mark.parametrize("m", _draws(3, 2, (-1.5, 0.5)) + _draws(4, 1, (4.0, 5.0)) + [
+    pytest.param(m, marks=pytest.mark.slow) for m in _draws(5, 4, (-1.5, 0.5)) + _draws(6, 3, (4.0, 5.0))])
 def test_certified_cusp_count(m):
     """The certified count agrees with :func:`count_cusps` and with the direct search
     of reversals in ``(R0, Z0)`` (:func:`tests._brute.offset_cusp_reversals_shifted`),
@@ -76,6 +79,7 @@ def test_certified_cusp_count(m):
     assert n == int(count_cusps(*m.params, m.r3)) == offset_cusp_reversals_shifted(m)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("seed", [0, 1, 2])
 def test_thin_shell_at_the_end_of_the_range(seed):
     """At ``|r3| = 1e5`` the section is a shell of radius 1e5 that doubles cannot
@@ -96,14 +100,15 @@ def test_thin_shell_at_the_end_of_the_range(seed):
     assert offset_cusp_reversals_shifted(m) == offset_cusp_reversals_shifted(near)
 
 
-def test_offset_atlas_points_keep_the_route_in_doubles():
-    """The points of ``data/offset_atlas_types.csv`` (a seeded sample of 40) are swept
+@pytest.mark.parametrize("n", [8, pytest.param(40, marks=pytest.mark.slow)])
+def test_offset_atlas_points_keep_the_route_in_doubles(n):
+    """The points of ``data/offset_atlas_types.csv`` (a seeded sample of ``n``) are swept
     in doubles, as before the raised-precision route existed (so ``make data`` is
     unchanged): the route is taken only where doubles fail or are not trusted."""
     with open(data_file("offset_atlas_types.csv"), newline="") as fh:
         rows = [r for r in csv.DictReader(fh) if float(r["r3"]) != 0.0]
     rng = np.random.default_rng(40)
-    for k in rng.choice(len(rows), 40, replace=False):
+    for k in rng.choice(len(rows), n, replace=False):
         r = rows[int(k)]
         m = Manipulator(float(r["d3"]), float(r["d4"]), float(r["r2"]), r3=float(r["r3"]))
         assert not workspace_regions(m).precise, m

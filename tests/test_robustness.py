@@ -447,12 +447,14 @@ def _check_answer(c, sides=None) -> str | None:
     """A classification checked by independent routes: its cusps against the direct
     search of reversals, its regions' counts against the mpmath IK count of each
     region's sample.  For a degenerate point (``sides`` given) the cusps of the point
-    itself may be those of either side, as at ``r3 = 0``.  None if they agree."""
+    itself may be those of either side (each side checked by :func:`_check_sides`), as at
+    ``r3 = 0``; at ``|r3| > 10`` the search runs in ``(R0, Z0)``.  None if they agree."""
     m = Manipulator(c.d3, c.d4, c.r2, r3=c.r3)
-    if c.n_cusps != offset_cusp_reversals(m):
+    side_cusps = {x.n_cusps for x in sides} if sides else set()
+    if c.n_cusps != offset_cusp_reversals(m) and c.n_cusps not in side_cusps:
         # at large |r3| the scan in (R0, Z0) = (R - r3^2, z^2 - r3^2), which does not cancel
         want = offset_cusp_reversals_shifted(m) if abs(m.r3) > 10.0 else _reversals(m)
-        if want not in {c.n_cusps} | ({x.n_cusps for x in sides} if sides else set()):
+        if want not in {c.n_cusps} | side_cusps:
             return f"cusps {c.n_cusps} != {want} (reversals)"
     regions = workspace_regions(m)
     got = [mp_count_ik(m, *r.sample) for r in regions.regions]
@@ -528,13 +530,13 @@ def offset_scan(draws) -> tuple[dict, list]:
 
 def test_offset_scan_every_draw_answered():
     """With r3 != 0, on A_0 (a singular line; ``d4 = hypot(d3, r2)`` and an exact
-    Pythagorean triple) and where two folds merge: every draw is a certified
+    Pythagorean triple), where two folds merge and at ``|r3| = 1e5``: every draw is a certified
     classification or degenerate with its event and both sides; every count (the
     point's regions, the sides') agrees with the direct search of cusps and the
     mpmath IK count of each region (a quick part of :func:`test_offset_scan_slow`)."""
-    kinds = ("A_0", "A_0 exact triple", "folds merge")
+    kinds = ("A_0", "A_0 exact triple", "folds merge", "|r3| = SUPPORTED_MAX")
     fig, failures = offset_scan(offset_draws(np.random.default_rng(21), 1, kinds, (0.0,)))
-    assert fig["tried"] >= 3
+    assert fig["tried"] >= 4
     assert fig["errors"] == fig["wrong"] == fig["unresolved"] == 0, (fig, failures)
     assert fig["degenerate_no_sides"] == 0, (fig, failures)
     assert fig["answered"] + fig["degenerate"] == fig["tried"]
@@ -544,14 +546,12 @@ def test_offset_scan_every_draw_answered():
 @pytest.mark.slow
 def test_offset_scan_slow():
     """The scan of every kind of :func:`offset_draws` at every distance (4 draws per
-    kind): no error and no count that the independent routes contradict, hard; that
-    every draw is answered (certified, or degenerate with both sides) is not yet
-    true, and the test then reports itself as an expected failure with the figures
-    (issue 21: |r3| = 1e5, a length of 1e5, A_0 within about 1e-7, events without a
-    known normal)."""
+    kind): every draw is answered (certified, or degenerate with its event and both
+    sides), with no error and no count that the independent routes contradict (issue
+    21: |r3| = 1e5 by the raised-precision sweep, A_0 within 1e-7 and nearer)."""
     fig, failures = offset_scan(offset_draws(np.random.default_rng(2026), 4))
     assert fig["tried"] >= 60
     assert fig["errors"] == fig["wrong"] == 0, (fig, failures)
-    if fig["unresolved"] or fig["degenerate_no_sides"]:
-        pytest.xfail(f"not every draw answered: {fig}; first failures {failures[:3]}")
+    assert fig["unresolved"] == fig["degenerate_no_sides"] == 0, (fig, failures)
     assert fig["answered"] + fig["degenerate"] == fig["tried"]
+    assert fig["worst_time"] < 2 * TIME_BOUND, fig

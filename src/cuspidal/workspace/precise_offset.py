@@ -65,8 +65,12 @@ class PreciseOffsetPieces(PreciseCurves):
         digits; two cusps ``(rho, +-z)`` per root.  A double root (two cusps
         merging) is one root.
 
-        >>> PreciseOffsetPieces(Manipulator(0.75, 0.85, 0.52, r3=1.0), 40).n_cusps()
-        4
+        Table 4 (e) with ``r3 = 1``, as :func:`cuspidal.count_cusps` counts in doubles:
+
+        >>> from cuspidal import count_cusps
+        >>> m = Manipulator(0.75, 0.85, 0.52, r3=1.0)
+        >>> PreciseOffsetPieces(m, 40).n_cusps(), int(count_cusps(*m.params, m.r3))
+        (8, 8)
         """
         out = 0
         for c3, s3 in self.sextic_cos_sin():
