@@ -365,8 +365,9 @@ def offset_cusp_reversals_shifted(m, n: int = 400_001, graded: int = 200_000) ->
     off = np.geomspace(1e-14, 0.5, graded)
     e = np.unique(np.concatenate([np.linspace(-np.pi / 2, np.pi / 2, n // 2), -off, off]))
     # delta = e (near 0) then delta = pi + e (near pi): the whole circle, in order
-    sd = np.concatenate([np.sin(e), -np.sin(e)])
-    cd = np.concatenate([np.cos(e), -np.cos(e)])
+    # (pi - pi/2 is the last point of the first half: not repeated)
+    sd = np.concatenate([np.sin(e), -np.sin(e[1:])])
+    cd = np.concatenate([np.cos(e), -np.cos(e[1:])])
     c3, s3 = cD * cd - sD * sd, sD * cd + cD * sd
     A, B = m.d3 + m.d4 * c3, m.r2 + m.d4 * s3
     D = h * sd
