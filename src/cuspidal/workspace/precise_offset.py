@@ -20,7 +20,7 @@ from __future__ import annotations
 from cuspidal.base.tolerances import PRECISE_BREAKPOINT_MATCH
 from cuspidal.model.kinematics import Manipulator
 from cuspidal.singular.offset import _turning_poly, arc_breakpoints
-from cuspidal.singular.offset_arcs import _fold_poly
+from cuspidal.singular.offset_arcs import _fold_poly, singular_line
 from cuspidal.workspace.float_pieces import Piece
 from cuspidal.workspace.offset_pieces import _fold, require_offset
 from cuspidal.workspace.precise_sweep import PreciseCurves
@@ -36,7 +36,9 @@ class PreciseOffsetPieces(PreciseCurves):
     ``dps`` digits of the polynomial it is a root of (an arc's ends: the folds,
     roots of ``P8``; inside: ``s3 = 0``, ``A = 0`` or the turning sextic ``E``),
     which must lie within :data:`~cuspidal.base.tolerances.PRECISE_BREAKPOINT_MATCH`
-    of it.
+    of it.  Exactly on ``d4^2 = d3^2 + r2^2`` (a whole singular line) it raises
+    ``RuntimeError`` at once, as the sweep in doubles fails there: that point is
+    degenerate, and :func:`cuspidal.classify` gives its sides.
 
     Examples
     --------
@@ -53,6 +55,10 @@ class PreciseOffsetPieces(PreciseCurves):
 
     def __init__(self, m: Manipulator, dps: int):
         require_offset(m)
+        if len(singular_line(m)):
+            raise RuntimeError(f"the critical curves of {m} hold the image of a whole singular "
+                               "line (d4^2 = d3^2 + r2^2 exactly, where A = D = 0): not pieces "
+                               "over theta3 at any precision")
         super().__init__(m, dps)
         self.n_cusp_breaks = self.n_cusps()
         self.pieces = self._pieces()
