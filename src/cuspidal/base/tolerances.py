@@ -284,8 +284,9 @@ FLOAT_MAX_SWEEPS = 2
 MAX_SWAP_PAIRS = 2000
 
 #: Entries of :func:`cuspidal.count_cusps` processed at once (not a tolerance:
-#: a memory bound; the Sturm chains of one chunk take about 40 MB).
-COUNT_CHUNK = 65536
+#: a memory bound; the Sturm chains of one chunk and their values at the
+#: isolating points, evaluated for all members at once, take about 60 MB).
+COUNT_CHUNK = 32768
 #: Points :func:`cuspidal.cad.locate_cells` locates at once (not a tolerance: a
 #: memory bound; the pairwise root distances of one chunk take about 5 MB).
 LOCATE_CHUNK = 8192
