@@ -16,8 +16,8 @@ from what is on disk, never typed:
   with errata" once their items are in the errata chapter, never "reproduced";
 * a later result (``verdict``) takes the verdict its chapter prints
   (``**Verdict (<key>).** *claim*: **<verdict>**``), read from the notebook;
-* the paper's future work (``future``) is "studied", since the paper has no
-  result there to reproduce.
+* the paper's future work and what lies beyond its family (``future``) are
+  "studied", since the paper has no result there to reproduce.
 
 Both CSV files share the key columns ``i, j, k`` and the compared columns
 ``COMPARED_COLUMNS`` (whichever of them both files have); the counting is
@@ -66,7 +66,7 @@ class Artefact:
     counts_cells: bool = False  # the detail counts distinct cells (i, j, k) of the data file
     errata: tuple[str, ...] = ()  # slugs of the errata list (chapter 6) that correct it
     verdict: str | None = None  # the key of the chapter's "**Verdict (key).**" paragraph
-    future: bool = False  # the paper's future work: nothing to reproduce
+    future: bool = False  # the paper's future work or beyond: nothing to reproduce
     description: str = field(default="", compare=False)
 
 
@@ -125,9 +125,10 @@ ARTEFACTS: tuple[Artefact, ...] = (
                          "cells"),
     # beyond the paper's family (issue 22)
     Artefact("Beyond the family: any 3R", "12_any_3r", "Any 3R",
-             data_files=("twist_map.csv",), figure_prefixes=("fig-any3r-cusp-map",),
+             data_files=("twist_map.csv", "cuspidality_check.csv"),
+             figure_prefixes=("fig-any3r-cusp-map",), future=True,
              description=r"the twist symmetries, the cusp map over $(\alpha_2, \alpha_3)$, "
-                         "elbow arms"),
+                         "elbow arms, the theorem 'cuspidal if and only if a cusp'"),
 )
 
 NOT_YET = "not yet reproduced"
