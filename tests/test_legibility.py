@@ -29,7 +29,8 @@ from numpy.testing import assert_allclose  # noqa: E402
 from PIL import Image  # noqa: E402
 
 from cuspidal import Manipulator  # noqa: E402
-from cuspidal.base.tolerances import LAYOUT_MAX_PASSES, LAYOUT_SETTLED_PX  # noqa: E402
+from cuspidal.base.budgets import LAYOUT_MAX_PASSES  # noqa: E402
+from cuspidal.base.tolerances import LAYOUT_SETTLED_PX  # noqa: E402
 from cuspidal.plotting import (  # noqa: E402
     CLASS_COLOURS,
     COLUMN_WIDTH,

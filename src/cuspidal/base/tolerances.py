@@ -2,7 +2,7 @@
 
 No other module of :mod:`cuspidal` writes a tolerance literal; where one is
 unavoidable (a constant of a formula, not a tolerance) it is explained where
-it stands.  Lengths are normalised by ``d2``.
+it stands.  Lengths are over ``d2``; caps and chunks: :mod:`cuspidal.base.budgets`.
 """
 
 from __future__ import annotations
@@ -227,9 +227,6 @@ PRECISE_BREAKPOINT_MATCH = 1e-9
 #: directly: next to ``D = 0``, ``rho ~ c / |D|`` and an ulp of ``theta3`` moves ``rho``
 #: more than the pieces' gaps (seeded: doubles right at 3e3 in 6 of 6, wrong at 1e4 in 5).
 OFFSET_FLOAT_SWEEP_MAX_R3 = 1e3
-#: Cap of the bracketed (Illinois) iterations of a crossing: each gains at
-#: least a bisection step, and they converge superlinearly in about ten.
-PRECISE_MAX_ITERATIONS = 400
 #: The heights ``z`` used to weigh a band's width when choosing a region's
 #: sample point are capped at this (the top slab is unbounded).
 SAMPLE_HEIGHT_CAP = 1e3
@@ -264,32 +261,6 @@ TICK_ZERO_TOL = 1e-9
 #: fixed aspect moved 28, 5, 2.4, 1.1, 0.56, 0.31 px in the passes of Table 4
 #: (a)), and half a pixel is below what the inline image can show.
 LAYOUT_SETTLED_PX = 0.5
-#: At most this many passes of the layout engine: a layout still moving after
-#: them (an oscillating one) keeps its last pass.
-LAYOUT_MAX_PASSES = 10
-
-
-#: Caps of the loops of the region sweep: sweeps repeated to add the levels of
-#: crossings found inside a slab (:mod:`cuspidal.workspace.regions`), and pairs of
-#: pieces bisected for such a crossing in one sweep
-#: (:func:`cuspidal.workspace.float_pieces.swap_levels`).  A manipulator of the supported
-#: range needs at most 2 sweeps and a few dozen pairs; reaching a cap raises
-#: ``RuntimeError`` (reported as unresolved), never a hang.
-MAX_SWEEPS = 8
-#: ... in doubles: a manipulator needing more than this many sweeps has
-#: crossings of pieces that rounding cannot place (next to a surface); the
-#: sweep then goes to raised precision at once (each further float sweep
-#: costs about 0.1 s of bisections).
-FLOAT_MAX_SWEEPS = 2
-MAX_SWAP_PAIRS = 2000
-
-#: Entries of :func:`cuspidal.count_cusps` processed at once (not a tolerance:
-#: a memory bound; the Sturm chains of one chunk and their values at the
-#: isolating points, evaluated for all members at once, take about 60 MB).
-COUNT_CHUNK = 32768
-#: Points :func:`cuspidal.cad.locate_cells` locates at once (not a tolerance: a
-#: memory bound; the pairwise root distances of one chunk take about 5 MB).
-LOCATE_CHUNK = 8192
 
 
 # --- separating surfaces, CAD, degeneracy --------------------------------------
@@ -404,9 +375,6 @@ BATCH_ROUND_TOL = 1e-12
 #: evaluations of ``|grad p|`` (about 1e-14 away from a singular point of the
 #: surface), so every point that ``classify`` calls degenerate goes to it.
 BATCH_DEGENERACY_FACTOR = 2.0
-#: Points per block of :func:`cuspidal.classify_many` (not a tolerance: a
-#: memory bound; the powers and monomials of one block fit in the caches).
-BATCH_CHUNK = 65536
 #: Where the largest of ``(1, d3, d4, r2)`` exceeds this times the smallest,
 #: :func:`cuspidal.classify_many` hands the point to :func:`cuspidal.classify`:
 #: on the seeded sample ``data/classify_sample.csv`` the node count of

@@ -38,8 +38,9 @@ from functools import lru_cache
 
 import numpy as np
 
+from cuspidal.base.budgets import LOCATE_CHUNK
 from cuspidal.base.numerics import batch_roots
-from cuspidal.base.tolerances import LOCATE_CHUNK, LOCATE_ERROR_INFLATION
+from cuspidal.base.tolerances import LOCATE_ERROR_INFLATION
 from cuspidal.base.validation import check_supported, positive_array
 
 from .decomposition import cad

@@ -89,7 +89,7 @@ from functools import lru_cache
 import numpy as np
 
 from cuspidal import criteria
-from cuspidal.base.tolerances import BATCH_CHUNK
+from cuspidal.base.budgets import BATCH_CHUNK
 from cuspidal.base.validation import SUPPORTED_MAX, SUPPORTED_MIN, check_supported, positive_array, real_array
 from cuspidal.cad import locate_cells
 from cuspidal.classification.batch_signs import signs

@@ -48,8 +48,9 @@ from functools import lru_cache
 import numpy as np
 from numpy.typing import ArrayLike
 
+from cuspidal.base.budgets import COUNT_CHUNK
 from cuspidal.base.numerics import sign_variations, sturm_chain
-from cuspidal.base.tolerances import COUNT_CHUNK, CUSP_REAL_ROOT_TOL
+from cuspidal.base.tolerances import CUSP_REAL_ROOT_TOL
 from cuspidal.base.validation import check_supported, positive_array, real_array
 from cuspidal.features.general_cusps import general_cusp_points
 from cuspidal.features.offset_cusps import _count_cusps_flat_r3, _cusp_points_r3
@@ -145,7 +146,7 @@ def count_cusps(d3: ArrayLike, d4: ArrayLike, r2: ArrayLike, r3: ArrayLike = 0.0
 
     Notes
     -----
-    Long arrays are processed in chunks of :data:`cuspidal.base.tolerances.COUNT_CHUNK`
+    Long arrays are processed in chunks of :data:`cuspidal.base.budgets.COUNT_CHUNK`
     entries, so memory stays bounded (about 100 MB for 10^6 entries).
 
     Examples

@@ -29,7 +29,8 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Patch
 
 from cuspidal.base import paths
-from cuspidal.base.tolerances import LAYOUT_MAX_PASSES, LAYOUT_SETTLED_PX
+from cuspidal.base.budgets import LAYOUT_MAX_PASSES
+from cuspidal.base.tolerances import LAYOUT_SETTLED_PX
 from cuspidal.features.cusps import cusp_points
 from cuspidal.features.nodes import node_points
 from cuspidal.singular.singularities import critical_curves, singular_curves
@@ -197,7 +198,7 @@ def fix_layout(fig: Figure) -> int:
     less and less (a panel of fixed aspect: 28, 5, 2.4, 1.1 px, ...).  The
     engine is run until no axes moves by more than
     :data:`~cuspidal.base.tolerances.LAYOUT_SETTLED_PX` (at most
-    :data:`~cuspidal.base.tolerances.LAYOUT_MAX_PASSES` passes), and then
+    :data:`~cuspidal.base.budgets.LAYOUT_MAX_PASSES` passes), and then
     removed from the figure, so that every later draw (each file of
     :func:`save_figure`, the inline image) shows that same layout, and none
     runs the engine again.  Returns the number of passes (0 for a figure

@@ -16,10 +16,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cuspidal.base.budgets import MAX_SWAP_PAIRS
 from cuspidal.base.tolerances import (
     BRANCH_MATCH_TOL,
     CROSS_BISECTIONS,
-    MAX_SWAP_PAIRS,
     PIECE_MIN_LENGTH,
     SWAP_BISECTIONS,
 )

@@ -16,12 +16,10 @@ import flint
 import mpmath as mp
 import numpy as np
 
+from cuspidal.base.budgets import MAX_SWAP_PAIRS, MAX_SWEEPS, PRECISE_MAX_ITERATIONS
 from cuspidal.base.tolerances import (
-    MAX_SWAP_PAIRS,
-    MAX_SWEEPS,
     PRECISE_DPS,
     PRECISE_GUARD_DIGITS,
-    PRECISE_MAX_ITERATIONS,
     PRECISE_MERGE_DIGITS_FRACTION,
     PRECISE_SEED_BRACKET,
 )

@@ -19,10 +19,10 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from cuspidal.base.budgets import FLOAT_MAX_SWEEPS
 from cuspidal.base.tolerances import (
     EVENT_DECIMALS,
     EVENT_MERGE_TOL,
-    FLOAT_MAX_SWEEPS,
     LEVEL_TOL,
     OFFSET_FLOAT_SWEEP_MAX_R3,
     PRECISE_DPS,
